@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(digital_flight VERSION 0.1 LANGUAGES C CXX)
+
+# Digital Flight: an eVTOL octorotor flown by CFD loads, as DDS services.
+# Every dependency is a Debian package; deploy/setup.sh installs them.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_package(CycloneDDS REQUIRED)
+find_package(GTest REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
+find_library(GMSH_LIBRARY gmsh REQUIRED)
+
+# Warnings for our own code (generated code is compiled without them).
+function(flight_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+endfunction()
+
+enable_testing()
+include(GoogleTest)
+
+add_subdirectory(idl)
+add_subdirectory(services/common)
+add_subdirectory(services/dynamics)
+add_subdirectory(services/autopilot)
+add_subdirectory(services/fluid)
+add_subdirectory(tests)
+add_subdirectory(bench)

@@ -1,0 +1,1 @@
+# Generated from idl/flight.idl (filled by the bus work).

@@ -1,0 +1,1 @@
+# autopilot: library and service (filled by its issue work)

@@ -1,0 +1,1 @@
+# dynamics: library and service (filled by its issue work)
