@@ -1,0 +1,1 @@
+#include "cfd/mesh.hpp"
