@@ -1,0 +1,90 @@
+#pragma once
+// The lock-step of DESIGN.md section 3, seen from one service: wait for every role to be
+// matched, then take each step's input strictly in order. A gap, a reordering or a silent
+// or vanished producer stops the flight with a LockstepError that names the role; an exact
+// duplicate of the previous message is ignored. Nothing here looks at wall-clock time except
+// the timeouts, so a flight gives the same numbers whatever the speed of its steps.
+
+#include "bus/bus.hpp"
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace flight::bus {
+
+class LockstepError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct RoleTimeouts {
+  std::chrono::milliseconds match{std::chrono::seconds(30)};  // all roles present at start
+  std::chrono::milliseconds step{std::chrono::seconds(10)};   // one step's input from a role
+};
+
+// What a service waits for before the first step: each entry is a reader or writer and the
+// number of peers it must be matched with, and the role(s) those peers are.
+struct MatchRequirement {
+  std::function<int()> matched;  // current match count
+  int required = 1;
+  std::string description;       // e.g. "VehicleState readers (autopilot, fluid)"
+};
+
+// Blocks until every requirement holds; throws LockstepError listing what is missing.
+void wait_for_matches(const std::vector<MatchRequirement>& requirements,
+                      std::chrono::milliseconds timeout, const std::string& who);
+
+// Reads one per-step topic in lock-step order. T must have `step` (uint64).
+template <class T>
+class StepReader {
+ public:
+  StepReader(Participant& participant, std::string producer_role, RoleTimeouts timeouts)
+      : reader_(participant, QosProfile::step_stream),
+        role_(std::move(producer_role)),
+        timeouts_(timeouts) {}
+
+  // Returns the message of step `expected`, waiting for it.
+  T wait_for(std::uint64_t expected) {
+    using clock = std::chrono::steady_clock;
+    const auto deadline = clock::now() + timeouts_.step;
+    for (;;) {
+      while (auto message = reader_.take()) {
+        if (previous_ && *message == *previous_) continue;  // exact duplicate: ignore
+        if (message->step != expected) {
+          throw LockstepError(
+              std::string(topic()) + " from the " + role_ + " role: expected step " +
+              std::to_string(expected) + ", received step " + std::to_string(message->step) +
+              (message->step > expected ? " (a gap: messages were lost)"
+                                        : " (out of order or repeated with other content)"));
+        }
+        previous_ = *message;
+        return *message;
+      }
+      if (reader_.matched_writers() == 0)
+        throw LockstepError("the " + role_ + " role left: no " + std::string(topic()) +
+                            " writer is matched any more (waiting for step " +
+                            std::to_string(expected) + ")");
+      const auto now = clock::now();
+      if (now >= deadline)
+        throw LockstepError("the " + role_ + " role fell silent: no " + std::string(topic()) +
+                            " for step " + std::to_string(expected) + " within " +
+                            std::to_string(timeouts_.step.count()) + " ms");
+      // Short slices so that a vanished producer is noticed without waiting the full timeout.
+      reader_.wait_for_data(std::min<clock::duration>(deadline - now, std::chrono::milliseconds(100)));
+    }
+  }
+
+  int matched_writers() const { return reader_.matched_writers(); }
+  static constexpr std::string_view topic() { return TopicTraits<T>::topic_name; }
+
+ private:
+  Reader<T> reader_;
+  std::string role_;
+  RoleTimeouts timeouts_;
+  std::optional<T> previous_;
+};
+
+}  // namespace flight::bus

@@ -1,0 +1,65 @@
+#pragma once
+// What every service main shares: the command line (bus, scenario, vehicle, timeouts), the
+// run wrapper that turns errors into one clear line and a distinct exit code, stop signals,
+// and the per-service statistics file that the benchmarks read.
+
+#include "bus/bus.hpp"
+#include "bus/lockstep.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <string>
+
+namespace flight::service {
+
+struct ServiceOptions {
+  bus::BusOptions bus = bus::BusOptions::from_environment();
+  std::string scenario_path;
+  std::string vehicle_path;
+  std::string autopilot_path;
+  std::string fidelity = "bemt";
+  double end_time_s = -1.0;        // [s] overrides the scenario's end time when >= 0
+  int observers = 0;               // extra subscribers (the recorder) every writer waits for
+  bus::RoleTimeouts timeouts;
+  std::string stats_path;          // where to write this service's statistics JSON ("" = none)
+};
+
+// Adds the shared flags; defaults come from the environment and the project's files.
+void add_service_flags(CLI::App& app, ServiceOptions& options);
+
+// Exit codes: 0 clean end, 2 bad configuration, 3 lock-step failure (a role died, fell
+// silent, or sent a gap), 4 DDS failure, 1 anything else.
+enum ExitCode : int { exit_ok = 0, exit_other = 1, exit_config = 2, exit_lockstep = 3, exit_bus = 4 };
+
+// Runs body, printing "<role>: error: <what>" on failure and returning the exit code.
+int run(const std::string& role, const std::function<void()>& body);
+
+// Set by SIGINT/SIGTERM after install_stop_handlers().
+void install_stop_handlers();
+bool stop_requested();
+
+// Wall-clock statistics of one service (never part of the flight's numbers).
+class Stats {
+ public:
+  void begin_compute() { compute_start_ = std::chrono::steady_clock::now(); }
+  void end_compute() { compute_ += std::chrono::steady_clock::now() - compute_start_; ++steps_; }
+  void write(const std::string& path, const std::string& role) const;
+  double compute_seconds() const { return std::chrono::duration<double>(compute_).count(); }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point compute_start_;
+  std::chrono::steady_clock::duration compute_{};
+  std::uint64_t steps_ = 0;
+};
+
+// The default location of a project file (scenarios/turn.json, vehicles/sd03.json, ...).
+std::string project_file(const std::string& relative);
+
+// A short hash of files' contents (FNV-1a, hex), for RunInfo.config_hash.
+std::string hash_files(const std::vector<std::string>& paths);
+
+}  // namespace flight::service
