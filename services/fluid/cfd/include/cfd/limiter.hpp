@@ -1,0 +1,48 @@
+#pragma once
+// Slope limiters for MUSCL on unstructured meshes, applied per cell and per variable in the
+// Barth-Jespersen way: the cell's gradient is scaled by phi = min over its faces of psi(y_f),
+// where y_f = (allowed increment) / (reconstructed increment at face f), and the allowed
+// increment is (max or min of the cell and its face neighbours) - (cell value). Any psi with
+// psi(y) <= min(1, y) keeps the face values within the neighbours' range (a local maximum
+// principle).
+//
+// The paper uses Hishida's van-Leer-like limiter, whose formula we do not have. Our default,
+// van_albada_smooth, is the rational function psi(y) = (y^2 + 2y) / (y^2 + y + 2): it is
+// Venkatakrishnan's (1995) limiter function without its threshold, a van-Albada-type smooth
+// version of Barth-Jespersen's min(1, y): differentiable (so steady residuals keep falling
+// rather than limit-cycling as with min), psi(1) = 3/4, psi(y) -> 1 for large y, and
+// psi(y) <= y. (Van Albada's own psi = (y^2 + y)/(y^2 + 1) exceeds y for y < 1 and would
+// break the maximum principle in this per-cell form.) Venkatakrishnan's limiter proper adds
+// eps^2 = (K h)^3 to the numerator and denominator, which switches limiting off in smooth
+// regions where the variations are below eps; it is the option for smooth problems.
+
+#include <algorithm>
+
+namespace cfd {
+
+enum class LimiterKind {
+  none,               // unlimited least-squares MUSCL (smooth problems, order studies)
+  barth_jespersen,    // psi = min(1, y)
+  van_albada_smooth,  // psi = (y^2 + 2y) / (y^2 + y + 2), the default
+  venkatakrishnan,    // the same with eps^2 = (K h)^3, h = cube root of the cell volume
+};
+
+// psi(y) with y = allowed / increment, written on the two increments to avoid the division
+// by a tiny increment. eps2 = 0 except for Venkatakrishnan. Returns the factor in [0, 1].
+inline double limiter_factor(LimiterKind kind, double allowed, double increment, double eps2) {
+  switch (kind) {
+    case LimiterKind::none:
+      return 1.0;
+    case LimiterKind::barth_jespersen:
+      return std::min(1.0, allowed / increment);
+    case LimiterKind::van_albada_smooth:
+    case LimiterKind::venkatakrishnan: {
+      const double a2 = allowed * allowed, ad = allowed * increment, d2 = increment * increment;
+      // The rational form slightly exceeds 1 for 2 < y (at most 1.06); clip it.
+      return std::min(1.0, (a2 + eps2 + 2.0 * ad) / (a2 + 2.0 * d2 + ad + eps2));
+    }
+  }
+  return 1.0;
+}
+
+}  // namespace cfd

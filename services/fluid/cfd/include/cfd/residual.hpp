@@ -1,0 +1,50 @@
+#pragma once
+// The spatial residual: second-order MUSCL reconstruction of the primitive variables to each
+// face from the limited cell gradients, Roe fluxes (roe.hpp), boundary ghost states
+// (boundary.hpp). A const face loop: each face's flux depends only on its two cells, so faces
+// run in parallel, and the fluxes are summed per cell afterwards in the fixed face order of
+// CellStencil (no atomics, results independent of the thread count).
+
+#include "cfd/gradients.hpp"
+#include "cfd/mesh.hpp"
+#include "cfd/physics.hpp"
+
+#include <span>
+#include <vector>
+
+namespace cfd {
+
+// Per-face geometry that the face loop needs, computed once.
+struct FaceGeometry {
+  std::vector<Vec3> unit_normal;        // owner -> neighbour (outward on the boundary)
+  std::vector<double> area;             // [L^2]
+  std::vector<Vec3> owner_to_face;      // face centroid - owner centroid [L]
+  std::vector<Vec3> neighbour_to_face;  // face centroid - neighbour centroid [L], interior faces
+  std::vector<BoundaryKind> boundary_kind;  // per boundary slot (face - interior_face_count)
+};
+
+FaceGeometry build_face_geometry(const Mesh& mesh);
+
+struct ResidualOptions {
+  bool second_order = true;  // MUSCL; false: first-order (cell values on the faces)
+  double entropy_fix = 0.1;  // Harten's delta / c~
+};
+
+// The inputs of a residual evaluation that are not the state.
+struct BoundaryInputs {
+  Primitive free_stream;                      // far-field state
+  std::span<const double> grid_speed_normal;  // x_dot.n per face [c]; zeros for a fixed mesh
+};
+
+// Values on the boundary faces used by the gradients: the mean of the cell and its ghost.
+void compute_boundary_values(const Mesh& mesh, const FaceGeometry& geometry, std::span<const Primitive> cell_w,
+                             const BoundaryInputs& inputs, std::span<Primitive> boundary_w);
+
+// Flux through every face (times its area, owner -> neighbour) and area * max wave speed,
+// for the local pseudo time step.
+void compute_face_fluxes(const Mesh& mesh, const FaceGeometry& geometry, std::span<const Primitive> cell_w,
+                         std::span<const Gradient> gradient, const BoundaryInputs& inputs,
+                         const ResidualOptions& options, std::span<Conserved> face_flux,
+                         std::span<double> face_wave_area);
+
+}  // namespace cfd

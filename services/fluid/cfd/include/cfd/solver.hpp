@@ -1,0 +1,128 @@
+#pragma once
+// The compressible Euler solver on a fixed mesh, composed of the named parts:
+//   physics.hpp    states, pressure, fluxes              (pure functions)
+//   roe.hpp        the Riemann solver                    (one face)
+//   boundary.hpp   slip wall and Riemann far field       (ghost states)
+//   gradients.hpp  limited least-squares gradients       (a cell loop)
+//   residual.hpp   MUSCL reconstruction + face fluxes    (a const face loop)
+//   dual_time.hpp  BDF2 in physical time, 2-stage RK in pseudo time
+// and this class, which owns the arrays and runs the loops.
+//
+// One pseudo-time stage is four passes, each parallel (OpenMP, static schedule) and each
+// writing only its own entries, so results are bit-for-bit the same for any thread count:
+//   1. boundary values (boundary faces)       2. limited gradients (cells)
+//   3. face fluxes (faces)                    4. gather fluxes per cell in the fixed stencil
+//                                                order, stage update, primitives, norms
+// Sums over cells (residual norms) are taken in fixed blocks of cells, then over the blocks in
+// order. For the later MPI decomposition: cells are owned first, halo cells would be appended
+// after them; the one exchange point per stage is before pass 1 (the primitives of the halo
+// cells, with two halo layers so that halo gradients are computed locally); passes 2 and 3 then
+// run over owned cells plus the first halo layer, pass 4 over owned cells.
+
+#include "cfd/dual_time.hpp"
+#include "cfd/gradients.hpp"
+#include "cfd/limiter.hpp"
+#include "cfd/mesh.hpp"
+#include "cfd/physics.hpp"
+#include "cfd/residual.hpp"
+
+#include <cstddef>
+#include <functional>
+#include <span>
+#include <vector>
+
+namespace cfd {
+
+struct SolverConfig {
+  TimeMode time_mode = TimeMode::dual_time_bdf2;
+  PseudoTimeStep pseudo_time_step = PseudoTimeStep::local;
+  double cfl = 1.0;                   // pseudo-time CFL number
+  int max_inner_iterations = 30;      // per physical step
+  int min_inner_iterations = 1;
+  double inner_residual_drop = 1e-3;  // stop when the density residual fell by this factor
+  bool second_order = true;           // MUSCL reconstruction; false: first order
+  LimiterKind limiter = LimiterKind::van_albada_smooth;
+  double venkatakrishnan_k = 5.0;
+  double entropy_fix = 0.1;           // Harten's delta as a fraction of the sound speed
+};
+
+// What a physical step (or a steady run) did.
+struct IterationReport {
+  int iterations = 0;            // pseudo-time iterations (two stages each)
+  double first_residual = 0.0;   // RMS of the unsteady density residual, first iteration
+  double last_residual = 0.0;    // ... last iteration
+  bool converged = false;        // the residual fell by the requested factor
+};
+
+// Pressure force and torque of a patch: sum over its faces of p_w A n (n out of the fluid,
+// so the force the fluid exerts on the wall), and sum of (x_f - moment_point) x p_w A n.
+struct PatchLoads {
+  Vec3 force = Vec3::Zero();   // [rho c^2 L^2]
+  Vec3 torque = Vec3::Zero();  // [rho c^2 L^3]
+};
+
+class Solver {
+ public:
+  // The state starts as the paper's fluid at rest (rho = 1, p = 1/gamma, u = 0), the far-field
+  // state likewise. The mesh must outlive the solver.
+  Solver(const Mesh& mesh, const SolverConfig& config);
+
+  void set_free_stream(const Primitive& far_field_state) { free_stream_ = far_field_state; }
+  const Primitive& free_stream() const { return free_stream_; }
+  // Initial condition from the cell centroids.
+  void set_state(const std::function<Primitive(const Vec3&)>& state_at);
+  void set_conserved(std::span<const Conserved> q);
+  // x_dot.n per face [c] (the face's normal speed), zero for a fixed mesh.
+  std::span<double> face_grid_speed() { return grid_speed_normal_; }
+
+  // One physical step of dual time stepping (TimeMode::dual_time_bdf2).
+  IterationReport step(double dt);
+  // Pseudo-time iterations without a physical term (TimeMode::steady), until the density
+  // residual fell by residual_drop or max_iterations ran.
+  IterationReport iterate_steady(int max_iterations, double residual_drop);
+
+  const std::vector<Conserved>& conserved() const { return q_; }
+  Primitive primitive(Index cell) const { return w_[cell]; }
+  double time() const { return time_; }
+  // The global pseudo time step of the last iteration (PseudoTimeStep::global).
+  double last_global_pseudo_time_step() const { return global_dtau_; }
+
+  // Wall pressure loads of a patch, from the face fluxes of the last residual evaluation.
+  PatchLoads patch_loads(std::size_t patch_index, const Vec3& moment_point) const;
+  // Wall pressure p_w of boundary face f (from the same fluxes).
+  double wall_pressure(Index face) const;
+
+  std::size_t bytes_allocated() const;
+  const SolverConfig& config() const { return config_; }
+
+ private:
+  void evaluate_fluxes();
+  // Stage `stage` (0 or 1) of one pseudo-time iteration; returns the RMS density residual
+  // (of the unsteady residual at the stage's input state).
+  double update_cells(int stage, const BackwardDifference& bdf);
+  void choose_global_pseudo_time_step();
+  IterationReport pseudo_time_march(const BackwardDifference& bdf, int min_iterations, int max_iterations,
+                                    double residual_drop);
+
+  const Mesh& mesh_;
+  SolverConfig config_;
+  CellStencil stencil_;
+  FaceGeometry geometry_;
+  Primitive free_stream_;
+  std::vector<double> grid_speed_normal_;
+  std::vector<double> inverse_volume_;
+
+  std::vector<Conserved> q_, q_stage0_, q_n_, q_nm1_;
+  std::vector<Primitive> w_, boundary_w_;
+  std::vector<Gradient> gradient_;
+  std::vector<Conserved> face_flux_;
+  std::vector<double> face_wave_area_;
+  std::vector<double> dtau_;
+  std::vector<double> block_sum_;
+  double global_dtau_ = 0.0;
+  double time_ = 0.0;
+  double previous_dt_ = 0.0;
+  int completed_steps_ = 0;
+};
+
+}  // namespace cfd

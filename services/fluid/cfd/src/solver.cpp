@@ -1,0 +1,215 @@
+#include "cfd/solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace cfd {
+
+namespace {
+
+// Cells per block of the fixed-order sums: small enough to balance threads, large enough that
+// the serial sum over blocks costs nothing.
+constexpr Index sum_block_size = 2048;
+
+template <class T>
+std::size_t bytes_of(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+
+}  // namespace
+
+Solver::Solver(const Mesh& mesh, const SolverConfig& config)
+    : mesh_(mesh),
+      config_(config),
+      stencil_(build_cell_stencil(mesh)),
+      geometry_(build_face_geometry(mesh)),
+      free_stream_(fluid_at_rest()) {
+  if (!(config_.cfl > 0.0)) throw std::invalid_argument("SolverConfig: cfl must be positive");
+  if (config_.max_inner_iterations < 1 || config_.min_inner_iterations < 1)
+    throw std::invalid_argument("SolverConfig: inner iteration counts must be at least 1");
+  const Index cells = mesh.cell_count();
+  const Index faces = mesh.face_count();
+  grid_speed_normal_.assign(faces, 0.0);
+  inverse_volume_.resize(cells);
+  for (Index c = 0; c < cells; ++c) inverse_volume_[c] = 1.0 / mesh.cell_volume[c];
+  q_.assign(cells, to_conserved(fluid_at_rest()));
+  q_stage0_ = q_;
+  if (config_.time_mode == TimeMode::dual_time_bdf2) {
+    q_n_ = q_;
+    q_nm1_ = q_;
+  }
+  w_.assign(cells, fluid_at_rest());
+  boundary_w_.assign(faces - mesh.interior_face_count, fluid_at_rest());
+  gradient_.assign(cells, Gradient{});
+  face_flux_.assign(faces, Conserved{});
+  face_wave_area_.assign(faces, 0.0);
+  dtau_.assign(cells, 0.0);
+  block_sum_.assign((cells + sum_block_size - 1) / sum_block_size, 0.0);
+}
+
+void Solver::set_state(const std::function<Primitive(const Vec3&)>& state_at) {
+  for (Index c = 0; c < mesh_.cell_count(); ++c) {
+    w_[c] = state_at(mesh_.cell_centroid[c]);
+    q_[c] = to_conserved(w_[c]);
+  }
+}
+
+void Solver::set_conserved(std::span<const Conserved> q) {
+  if (q.size() != q_.size()) throw std::invalid_argument("Solver::set_conserved: one state per cell expected");
+  std::copy(q.begin(), q.end(), q_.begin());
+  for (std::size_t c = 0; c < q_.size(); ++c) w_[c] = to_primitive(q_[c]);
+}
+
+void Solver::evaluate_fluxes() {
+  // (MPI: the halo exchange of w_ goes here.)
+  const BoundaryInputs inputs{free_stream_, grid_speed_normal_};
+  compute_boundary_values(mesh_, geometry_, w_, inputs, boundary_w_);
+  if (config_.second_order)
+    compute_limited_gradients(mesh_, stencil_, w_, boundary_w_, {config_.limiter, config_.venkatakrishnan_k},
+                              gradient_);
+  compute_face_fluxes(mesh_, geometry_, w_, gradient_, inputs, {config_.second_order, config_.entropy_fix},
+                      face_flux_, face_wave_area_);
+}
+
+void Solver::choose_global_pseudo_time_step() {
+  const Index cells = mesh_.cell_count();
+  const Index blocks = static_cast<Index>(block_sum_.size());
+#pragma omp parallel for schedule(static)
+  for (Index block = 0; block < blocks; ++block) {
+    double smallest = std::numeric_limits<double>::infinity();
+    const Index end = std::min(cells, (block + 1) * sum_block_size);
+    for (Index c = block * sum_block_size; c < end; ++c) {
+      double wave_area = 0.0;
+      for (Index e = stencil_.offset[c]; e < stencil_.offset[c + 1]; ++e) wave_area += face_wave_area_[stencil_.face[e]];
+      smallest = std::min(smallest, config_.cfl * mesh_.cell_volume[c] / wave_area);
+    }
+    block_sum_[block] = smallest;
+  }
+  global_dtau_ = *std::min_element(block_sum_.begin(), block_sum_.end());
+}
+
+double Solver::update_cells(int stage, const BackwardDifference& bdf) {
+  const Index cells = mesh_.cell_count();
+  const Index blocks = static_cast<Index>(block_sum_.size());
+  const double stage_coefficient = TwoStageRungeKutta::stage_coefficient[static_cast<std::size_t>(stage)];
+  const bool local = config_.pseudo_time_step == PseudoTimeStep::local;
+  const bool dual = config_.time_mode == TimeMode::dual_time_bdf2;
+  if (!local && stage == 0) choose_global_pseudo_time_step();
+  const Conserved* qn = dual ? q_n_.data() : q_stage0_.data();
+  const Conserved* qnm1 = dual ? q_nm1_.data() : q_stage0_.data();
+  const double cfl = config_.cfl;
+  const double global_dtau = global_dtau_;
+
+#pragma omp parallel for schedule(static)
+  for (Index block = 0; block < blocks; ++block) {
+    double sum = 0.0;
+    const Index end = std::min(cells, (block + 1) * sum_block_size);
+    for (Index c = block * sum_block_size; c < end; ++c) {
+      // Net flux out of the cell, summed in the fixed stencil order.
+      Conserved residual{};
+      double wave_area = 0.0;
+      for (Index e = stencil_.offset[c]; e < stencil_.offset[c + 1]; ++e) {
+        const Index f = stencil_.face[e];
+        const double sign = stencil_.sign[e];
+        const Conserved& flux = face_flux_[f];
+        for (int k = 0; k < variable_count; ++k) residual[k] += sign * flux[k];
+        wave_area += face_wave_area_[f];
+      }
+      if (stage == 0) {
+        q_stage0_[c] = q_[c];
+        dtau_[c] = local ? cfl * mesh_.cell_volume[c] / wave_area : global_dtau;
+      }
+      const Conserved unsteady = pseudo_time_stage(residual, inverse_volume_[c], q_stage0_[c], qn[c], qnm1[c], bdf,
+                                                   stage_coefficient * dtau_[c], q_[c]);
+      w_[c] = to_primitive(q_[c]);
+      sum += unsteady[0] * unsteady[0];
+    }
+    block_sum_[block] = sum;
+  }
+  double total = 0.0;
+  for (const double partial : block_sum_) total += partial;  // in block order
+  const double rms = std::sqrt(total / static_cast<double>(cells));
+  if (!std::isfinite(rms))
+    throw std::runtime_error("Euler solver diverged (non-finite residual) at time " + std::to_string(time_));
+  return rms;
+}
+
+IterationReport Solver::pseudo_time_march(const BackwardDifference& bdf, int min_iterations, int max_iterations,
+                                          double residual_drop) {
+  IterationReport report;
+  for (int iteration = 1; iteration <= max_iterations; ++iteration) {
+    evaluate_fluxes();
+    const double residual = update_cells(0, bdf);
+    if (iteration == 1) report.first_residual = residual;
+    report.last_residual = residual;
+    const bool converged = residual <= residual_drop * report.first_residual;
+    if (iteration > min_iterations && converged) {
+      // The state before this iteration is the answer: undo its first stage. The face fluxes
+      // are those of that state, so the loads match it.
+      q_ = q_stage0_;
+      for (Index c = 0; c < mesh_.cell_count(); ++c) w_[c] = to_primitive(q_[c]);
+      report.converged = true;
+      return report;
+    }
+    evaluate_fluxes();
+    update_cells(1, bdf);
+    report.iterations = iteration;
+  }
+  return report;
+}
+
+IterationReport Solver::step(double dt) {
+  if (config_.time_mode != TimeMode::dual_time_bdf2)
+    throw std::logic_error("Solver::step needs TimeMode::dual_time_bdf2; use iterate_steady");
+  const BackwardDifference bdf = backward_difference(dt, previous_dt_, completed_steps_ > 0);
+  q_nm1_.swap(q_n_);
+  q_n_ = q_;  // q^n, and the initial guess of q^(n+1)
+  const IterationReport report =
+      pseudo_time_march(bdf, config_.min_inner_iterations, config_.max_inner_iterations, config_.inner_residual_drop);
+  previous_dt_ = dt;
+  ++completed_steps_;
+  time_ += dt;
+  return report;
+}
+
+IterationReport Solver::iterate_steady(int max_iterations, double residual_drop) {
+  if (config_.time_mode != TimeMode::steady)
+    throw std::logic_error("Solver::iterate_steady needs TimeMode::steady");
+  return pseudo_time_march(BackwardDifference{}, 1, max_iterations, residual_drop);
+}
+
+double Solver::wall_pressure(Index face) const {
+  const Conserved& flux = face_flux_[face];
+  const Vec3& n = geometry_.unit_normal[face];
+  return (flux[1] * n.x() + flux[2] * n.y() + flux[3] * n.z()) / geometry_.area[face];
+}
+
+PatchLoads Solver::patch_loads(std::size_t patch_index, const Vec3& moment_point) const {
+  const Patch& patch = mesh_.patches.at(patch_index);
+  if (patch.kind != BoundaryKind::slip_wall)
+    throw std::invalid_argument("patch_loads: patch '" + patch.name + "' is not a wall");
+  PatchLoads loads;
+  for (Index f = patch.first_face; f < patch.first_face + patch.face_count; ++f) {
+    // The wall flux carries no mass and its momentum part is p_w A n (roe.hpp), so the
+    // momentum flux is the pressure force on the wall.
+    const Vec3 force = wall_pressure(f) * mesh_.face_area_vector[f];
+    loads.force += force;
+    loads.torque += (mesh_.face_centroid[f] - moment_point).cross(force);
+  }
+  return loads;
+}
+
+std::size_t Solver::bytes_allocated() const {
+  return bytes_of(stencil_.offset) + bytes_of(stencil_.face) + bytes_of(stencil_.other) + bytes_of(stencil_.sign) +
+         bytes_of(stencil_.least_squares_weight) + bytes_of(stencil_.to_face) + bytes_of(geometry_.unit_normal) +
+         bytes_of(geometry_.area) + bytes_of(geometry_.owner_to_face) + bytes_of(geometry_.neighbour_to_face) +
+         bytes_of(geometry_.boundary_kind) + bytes_of(grid_speed_normal_) + bytes_of(inverse_volume_) +
+         bytes_of(q_) + bytes_of(q_stage0_) + bytes_of(q_n_) + bytes_of(q_nm1_) + bytes_of(w_) +
+         bytes_of(boundary_w_) + bytes_of(gradient_) + bytes_of(face_flux_) + bytes_of(face_wave_area_) +
+         bytes_of(dtau_) + bytes_of(block_sum_);
+}
+
+}  // namespace cfd
