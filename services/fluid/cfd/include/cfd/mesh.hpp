@@ -64,6 +64,13 @@ struct Mesh {
   std::vector<Index> face_node;
   std::vector<Patch> patches;
 
+  // Faces of each cell (added by the mesh layer, cfd/mesh_builder.hpp): CSR, the faces of cell c
+  // are cell_face[cell_face_offset[c] .. cell_face_offset[c+1]), ascending, so that a cell loop
+  // can gather face values without write races (deterministic OpenMP). The cell is the face's
+  // owner or its neighbour; the area vector points out of the cell exactly when it is the owner.
+  std::vector<Index> cell_face_offset;
+  std::vector<Index> cell_face;
+
   Index cell_count() const { return static_cast<Index>(cell_volume.size()); }
   Index face_count() const { return static_cast<Index>(face_owner.size()); }
   Index node_count() const { return static_cast<Index>(node_position.size()); }

@@ -1,0 +1,8 @@
+# Mesh layer of the Euler solver: builder, checks, renumbering, Gmsh reader, VTU output.
+add_executable(cfd_mesh_tests
+  mesh_builder_test.cpp
+  mesh_check_test.cpp
+  renumber_test.cpp)
+target_link_libraries(cfd_mesh_tests PRIVATE fluid_cfd GTest::gtest_main)
+flight_warnings(cfd_mesh_tests)
+gtest_discover_tests(cfd_mesh_tests DISCOVERY_TIMEOUT 60)
