@@ -1,1 +1,11 @@
-# autopilot: library and service (filled by its issue work)
+# autopilot: the cascade, flight plan, X8 mixer and gain design as a pure library
+# (autopilot_core, no DDS); the service (service/) only wires topics to it.
+file(GLOB autopilot_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(autopilot_core STATIC ${autopilot_sources})
+target_include_directories(autopilot_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(autopilot_core PUBLIC flight_common)
+flight_warnings(autopilot_core)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/service/CMakeLists.txt)
+  add_subdirectory(service)
+endif()

@@ -1,0 +1,8 @@
+add_library(autopilot_service STATIC autopilot_service.cpp)
+target_include_directories(autopilot_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(autopilot_service PUBLIC flight_service autopilot_core fluid_bemt flight_common)
+flight_warnings(autopilot_service)
+
+add_executable(autopilot main.cpp)
+target_link_libraries(autopilot PRIVATE autopilot_service)
+flight_warnings(autopilot)

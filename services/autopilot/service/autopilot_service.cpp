@@ -1,0 +1,100 @@
+#include "autopilot_service.hpp"
+
+#include "autopilot/autopilot.hpp"
+#include "bemt/bemt_model.hpp"
+#include "flight/scenario.hpp"
+#include "flight/vehicle.hpp"
+#include "service/convert.hpp"
+
+#include <iostream>
+
+namespace flight::autopilot_service {
+namespace {
+
+msg::AutopilotStatus to_message(const autopilot::Status& s) {
+  msg::AutopilotStatus m;
+  m.step = s.step;
+  m.time = s.time;
+  m.phase = s.phase;
+  m.target_altitude = s.target_altitude;
+  m.target_vertical_speed = s.target_vertical_speed;
+  m.target_forward_speed = s.target_forward_speed;
+  m.target_roll = s.target_roll;
+  m.target_pitch = s.target_pitch;
+  m.target_yaw = s.target_yaw;
+  m.target_rates = s.target_rates;
+  m.roll = s.roll;
+  m.pitch = s.pitch;
+  m.yaw = s.yaw;
+  m.forward_speed = s.forward_speed;
+  m.heading_change = s.heading_change;
+  m.throttle = s.throttle;
+  m.aileron = s.aileron;
+  m.elevator = s.elevator;
+  m.rudder = s.rudder;
+  return m;
+}
+
+// K_T, K_A and the hover speed of the paper's SISO models (eqs. 9-12), from the rotor model
+// linearised at hover in still air.
+autopilot::PlantCoefficients plant_from_rotor_model(const Vehicle& vehicle, const Scenario& scenario) {
+  const bemt::BemtModel model(vehicle, scenario.air_density_kg_m3);
+  const bemt::HoverTrim trim = bemt::hover_trim(model, vehicle.mass_kg * scenario.gravity_m_s2);
+  autopilot::PlantCoefficients plant;
+  plant.thrust_per_speed_N_per_rad_s = trim.thrust_per_speed_N_per_rad_s;
+  plant.torque_per_speed_Nm_per_rad_s = trim.torque_per_speed_Nm_per_rad_s;
+  plant.hover_speed_rad_s = trim.speed_rad_s;
+  return plant;
+}
+
+}  // namespace
+
+std::uint64_t run(const service::ServiceOptions& o, bus::Participant& participant) {
+  const Scenario scenario = load_scenario(o.scenario_path);
+  const Vehicle vehicle = load_vehicle(o.vehicle_path);
+  const autopilot::AutopilotConfig config = autopilot::load_autopilot_config(o.autopilot_path);
+  if (vehicle.rotors.size() != autopilot::rotor_count)
+    throw ConfigError(o.vehicle_path + ": rotors: the autopilot flies an X8 and needs " +
+                      std::to_string(autopilot::rotor_count) + " rotors, found " +
+                      std::to_string(vehicle.rotors.size()));
+  autopilot::Autopilot pilot(config, vehicle, scenario.plan, plant_from_rotor_model(vehicle, scenario),
+                             scenario.time_step_s, scenario.gravity_m_s2);
+
+  bus::StepReader<msg::VehicleState> state_in(participant, "dynamics", o.timeouts);
+  bus::Writer<msg::RotorCommand> command_out(participant, bus::QosProfile::step_stream);
+  bus::Writer<msg::AutopilotStatus> status_out(participant, bus::QosProfile::step_stream);
+  bus::wait_for_matches(
+      {{[&] { return command_out.matched_readers(); }, 1 + o.observers, "RotorCommand readers (fluid)"},
+       {[&] { return status_out.matched_readers(); }, o.observers, "AutopilotStatus readers (observers)"},
+       {[&] { return state_in.matched_writers(); }, 1, "VehicleState writer (dynamics)"}},
+      o.timeouts.match, "autopilot");
+
+  service::Stats stats;
+  for (std::uint64_t k = 0;; ++k) {
+    const msg::VehicleState state = state_in.wait_for(k);
+    stats.begin_compute();
+    autopilot::StateSample sample;
+    sample.step = state.step;
+    sample.time_s = state.time;
+    sample.position_m = service::to_vector(state.position);
+    sample.velocity_m_s = service::to_vector(state.velocity);
+    sample.orientation = service::to_quaternion(state.orientation);
+    sample.angular_velocity_rad_s = service::to_vector(state.angular_velocity);
+    const autopilot::Output output = pilot.update(sample);
+    stats.end_compute();
+    msg::RotorCommand command;
+    command.step = state.step;
+    command.time = state.time;
+    command.rotor_speed = output.rotor_speed_rad_s;
+    command_out.write(command);
+    status_out.write(to_message(output.status));
+    if (state.last) {
+      command_out.wait_for_acknowledgments(std::chrono::seconds(5));
+      status_out.wait_for_acknowledgments(std::chrono::seconds(5));
+      stats.write(o.stats_path, "autopilot");
+      return k;
+    }
+  }
+}
+
+}  // namespace flight::autopilot_service
