@@ -48,6 +48,7 @@ struct Solid {
   Eigen::Vector3d center_m;        // [m] geometry frame
   Eigen::Vector3d size_m;          // [m] ellipsoid: semi-axes; box: edge lengths; cylinder: (radius, length, unused)
   Eigen::Vector3d axis;            // [-] cylinder axis (unit); unused for the others (axes-aligned)
+  std::string name;                // [-] what it stands for ("fuselage", "skid left"); may be empty
 };
 
 // Quasi-steady fuselage drag: F_i = -1/2 rho |V| V_i Cd_i A_i along each body axis.
