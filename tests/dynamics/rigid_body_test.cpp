@@ -267,6 +267,37 @@ TEST(RigidBody, TorqueFreeSymmetricTopPrecessesAsTheExactSolution) {
   EXPECT_LT(worst_angle, 1e-9);
 }
 
+// Attitude error [rad] of the symmetric top after `duration_s` in steps of dt_s.
+double symmetric_top_attitude_error(double dt_s, double duration_s) {
+  const double i1 = 2.0, i3 = 3.0;
+  const RigidBody body(1.0, Vector3d(i1, i1, i3).asDiagonal(), no_gravity);
+  RigidBodyState state;
+  state.angular_velocity_rad_s = Vector3d(0.6, -0.4, 1.5);
+  const Vector3d momentum_world = body.angular_momentum_world_kg_m2_s(state);
+  const double body_precession = (i3 - i1) / i1 * state.angular_velocity_rad_s.z();
+  const int steps = static_cast<int>(std::lround(duration_s / dt_s));
+  for (int k = 0; k < steps; ++k) state = body.step(state, no_force, no_torque, dt_s);
+  const Quaterniond exact =
+      Quaterniond(Eigen::AngleAxisd(duration_s * momentum_world.norm() / i1, momentum_world.normalized())) *
+      Quaterniond(Eigen::AngleAxisd(-body_precession * duration_s, Vector3d::UnitZ()));
+  return angle_between(state.orientation, exact);
+}
+
+TEST(RigidBody, IntegratorErrorFallsAtItsDeclaredOrder) {
+  // Large steps (|w| dt ~ 0.1 to 0.2) so that truncation, not round-off, is measured.
+  const double coarse = symmetric_top_attitude_error(0.1, 4.0);
+  const double fine = symmetric_top_attitude_error(0.05, 4.0);
+  const double observed_order = std::log2(coarse / fine);
+  EXPECT_NEAR(observed_order, RigidBody::integrator_order, 0.3);
+  EXPECT_GT(coarse, 1e-9);  // truncation dominates round-off here
+}
+
+TEST(RigidBody, RefusesANonPositiveStep) {
+  const RigidBody body(1.0, Vector3d(1.0, 2.0, 3.0).asDiagonal(), no_gravity);
+  EXPECT_THROW(body.step(RigidBodyState{}, no_force, no_torque, 0.0), std::invalid_argument);
+  EXPECT_THROW(body.step(RigidBodyState{}, no_force, no_torque, -1e-3), std::invalid_argument);
+}
+
 TEST(RigidBody, RefusesNonPhysicalMassOrInertia) {
   const Matrix3d good = Vector3d(1.0, 2.0, 3.0).asDiagonal();
   EXPECT_THROW(RigidBody(0.0, good, no_gravity), std::invalid_argument);

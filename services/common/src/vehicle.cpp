@@ -138,7 +138,8 @@ std::string non_empty_string(ConfigNode& node, const std::string& key) {
 // A direction that must be of unit length (within unit_axis_tolerance); returned exactly
 // normalised so that round-off in the file does not leak into the physics.
 Eigen::Vector3d unit_axis(ConfigNode& node, const std::string& key) {
-  const Eigen::Vector3d axis = to_vector(node.vector3(key, -1.0, 1.0));
+  const double bound = 1.0 + unit_axis_tolerance;
+  const Eigen::Vector3d axis = to_vector(node.vector3(key, -bound, bound));
   if (std::abs(axis.norm() - 1.0) > unit_axis_tolerance)
     node.fail(key, "expected a unit vector (|axis| = 1 within " + format(unit_axis_tolerance) +
                        "), found |axis| = " + format(axis.norm()));

@@ -37,6 +37,20 @@ RigidBodyState advanced(const RigidBodyState& state, const StateRate& rate, doub
   return result;
 }
 
+// (k1 + 2 k2 + 2 k3 + k4) / 6, member by member.
+StateRate rk4_weighted_mean(const StateRate& k1, const StateRate& k2, const StateRate& k3,
+                            const StateRate& k4) {
+  const auto mean = [](const auto& a, const auto& b, const auto& c, const auto& d) {
+    return ((a + 2.0 * b + 2.0 * c + d) / 6.0).eval();
+  };
+  return StateRate{
+      mean(k1.velocity_m_s, k2.velocity_m_s, k3.velocity_m_s, k4.velocity_m_s),
+      mean(k1.acceleration_m_s2, k2.acceleration_m_s2, k3.acceleration_m_s2, k4.acceleration_m_s2),
+      mean(k1.orientation_rate, k2.orientation_rate, k3.orientation_rate, k4.orientation_rate),
+      mean(k1.angular_acceleration_rad_s2, k2.angular_acceleration_rad_s2,
+           k3.angular_acceleration_rad_s2, k4.angular_acceleration_rad_s2)};
+}
+
 void require_valid_body(double mass_kg, const Eigen::Matrix3d& inertia) {
   if (!(mass_kg > 0.0) || !std::isfinite(mass_kg))
     throw std::invalid_argument("RigidBody: mass must be positive and finite, got " +
@@ -74,6 +88,9 @@ Accelerations RigidBody::accelerations(const RigidBodyState& state,
 
 RigidBodyState RigidBody::step(const RigidBodyState& state, const Eigen::Vector3d& force_world_N,
                                const Eigen::Vector3d& torque_body_Nm, double dt_s) const {
+  if (!(dt_s > 0.0) || !std::isfinite(dt_s))
+    throw std::invalid_argument("RigidBody::step: dt must be positive and finite, got " +
+                                std::to_string(dt_s) + " s");
   const auto rate_at = [&](const RigidBodyState& s) {
     const Accelerations a = accelerations(s, force_world_N, torque_body_Nm);
     return StateRate{s.velocity_m_s, a.linear_m_s2,
@@ -85,14 +102,7 @@ RigidBodyState RigidBody::step(const RigidBodyState& state, const Eigen::Vector3
   const StateRate k2 = rate_at(advanced(state, k1, 0.5 * dt_s));
   const StateRate k3 = rate_at(advanced(state, k2, 0.5 * dt_s));
   const StateRate k4 = rate_at(advanced(state, k3, dt_s));
-  const StateRate mean{
-      (k1.velocity_m_s + 2.0 * k2.velocity_m_s + 2.0 * k3.velocity_m_s + k4.velocity_m_s) / 6.0,
-      (k1.acceleration_m_s2 + 2.0 * k2.acceleration_m_s2 + 2.0 * k3.acceleration_m_s2 +
-       k4.acceleration_m_s2) / 6.0,
-      (k1.orientation_rate + 2.0 * k2.orientation_rate + 2.0 * k3.orientation_rate +
-       k4.orientation_rate) / 6.0,
-      (k1.angular_acceleration_rad_s2 + 2.0 * k2.angular_acceleration_rad_s2 +
-       2.0 * k3.angular_acceleration_rad_s2 + k4.angular_acceleration_rad_s2) / 6.0};
+  const StateRate mean = rk4_weighted_mean(k1, k2, k3, k4);
   RigidBodyState next = advanced(state, mean, dt_s);
   next.orientation.normalize();  // project the O(dt^5) norm drift back onto |q| = 1
   return next;

@@ -42,12 +42,16 @@ struct Accelerations {
 
 class RigidBody {
  public:
+  // The integrator, as data: its name and its order of accuracy (global error O(dt^4)).
+  static constexpr const char* integrator_name = "classical Runge-Kutta, quaternion renormalised per step";
+  static constexpr int integrator_order = 4;
+
   // Throws std::invalid_argument unless mass > 0 and the inertia is symmetric positive
   // definite (a body that cannot be inverted cannot be integrated).
   RigidBody(double mass_kg, const Eigen::Matrix3d& inertia_kg_m2,
             const Eigen::Vector3d& gravity_world_m_s2);
 
-  // The state after dt_s with the loads held constant over the step.
+  // The state after dt_s (> 0) with the loads held constant over the step.
   RigidBodyState step(const RigidBodyState& state, const Eigen::Vector3d& force_world_N,
                       const Eigen::Vector3d& torque_body_Nm, double dt_s) const;
 
