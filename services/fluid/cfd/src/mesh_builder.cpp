@@ -413,6 +413,18 @@ Mesh build_mesh(const MeshElements& elements, CellOrdering ordering) {
   return mesh;
 }
 
+std::size_t mesh_memory_bytes(const Mesh& m) {
+  auto bytes = [](const auto& v) { return v.size() * sizeof(v[0]); };
+  std::size_t total = bytes(m.node_position) + bytes(m.cell_type) + bytes(m.cell_node_offset) +
+                      bytes(m.cell_node) + bytes(m.cell_volume) + bytes(m.cell_centroid) +
+                      bytes(m.face_owner) + bytes(m.face_neighbour) + bytes(m.face_area_vector) +
+                      bytes(m.face_centroid) + bytes(m.face_node_offset) + bytes(m.face_node) +
+                      bytes(m.cell_face_offset) + bytes(m.cell_face);
+  for (const auto& zone : m.zones) total += sizeof zone + zone.name.size();
+  for (const auto& patch : m.patches) total += sizeof patch + patch.name.size();
+  return total;
+}
+
 // --- Box generators -------------------------------------------------------------------------
 
 BoxPatches box_sides(BoundaryKind kind) {

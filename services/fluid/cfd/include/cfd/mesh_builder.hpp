@@ -58,6 +58,9 @@ enum class CellOrdering : std::uint8_t { as_given, reverse_cuthill_mckee };
 Mesh build_mesh(const MeshElements& elements,
                 CellOrdering ordering = CellOrdering::reverse_cuthill_mckee);
 
+// Bytes held by the mesh's arrays (sizes, not capacities), for bytes-per-cell figures.
+std::size_t mesh_memory_bytes(const Mesh& mesh);
+
 // Reference elements: the faces of each cell type as local node indices, ordered so that the
 // right-hand normal points out of a positively oriented cell (Gmsh orderings).
 struct LocalFace {
