@@ -3,6 +3,7 @@
 
 #include "cfd/gmsh_reader.hpp"
 #include "cfd/mesh_check.hpp"
+#include "test_meshes.hpp"
 
 #include <gtest/gtest.h>
 
@@ -96,10 +97,7 @@ TEST(GmshReader, TetrahedralBoxFromAnMshFileHasItsVolumePatchAreasAndCellCount) 
 }
 
 TEST(GmshReader, ExtrudedHexahedraAndPrismsKeepTheirStructuredCountsPerZone) {
-  const Mesh mesh = build_mesh(mesh_geo_file(geo_folder + "/hexahedra_prisms.geo", {},
-                                             {{"bottom", BoundaryKind::slip_wall},
-                                              {"top", BoundaryKind::slip_wall},
-                                              {"sides", BoundaryKind::far_field}}));
+  const Mesh& mesh = test::extruded_hexahedra_prisms();
   const Zone& hexa = zone_named(mesh, "hexa");
   const Zone& prism = zone_named(mesh, "prism");
   EXPECT_EQ(hexa.cell_count, 4 * 4 * 3);
@@ -114,8 +112,7 @@ TEST(GmshReader, ExtrudedHexahedraAndPrismsKeepTheirStructuredCountsPerZone) {
 }
 
 TEST(GmshReader, PyramidsJoinAHexahedralLayerToTetrahedra) {
-  const Mesh mesh = build_mesh(mesh_geo_file(geo_folder + "/hexahedra_pyramids_tetrahedra.geo", {},
-                                             {{"wall", BoundaryKind::slip_wall}, {"far", BoundaryKind::far_field}}));
+  const Mesh& mesh = test::hexahedra_pyramids_tetrahedra();
   const Zone& layer = zone_named(mesh, "layer");
   const Zone& block = zone_named(mesh, "block");
   EXPECT_EQ(layer.cell_count, 4 * 4 * 2);

@@ -4,6 +4,7 @@
 #include "cfd/gmsh_reader.hpp"
 #include "cfd/mesh_builder.hpp"
 #include "cfd/vtu_writer.hpp"
+#include "test_meshes.hpp"
 
 #include <gtest/gtest.h>
 
@@ -84,14 +85,8 @@ TEST(VtuWriter, VtkReadsBackTetrahedraAndHexahedraWithTheirFieldsAndVolume) {
 
 TEST(VtuWriter, VtkReadsBackPrismsAndPyramidsWithPositiveVolumes) {
   if (!python_has_vtk()) GTEST_SKIP() << "python3-vtk9 is not installed";
-  const std::string geo = CFD_MESH_TEST_GEO_DIR;
-  expect_vtk_reads_cells(build_mesh(mesh_geo_file(geo + "/hexahedra_prisms.geo", {},
-                                                  {{"bottom", BoundaryKind::slip_wall}, {"top", BoundaryKind::slip_wall},
-                                                   {"sides", BoundaryKind::far_field}})),
-                         "prisms");
-  expect_vtk_reads_cells(build_mesh(mesh_geo_file(geo + "/hexahedra_pyramids_tetrahedra.geo", {},
-                                                  {{"wall", BoundaryKind::slip_wall}, {"far", BoundaryKind::far_field}})),
-                         "pyramids");
+  expect_vtk_reads_cells(test::extruded_hexahedra_prisms(), "prisms");
+  expect_vtk_reads_cells(test::hexahedra_pyramids_tetrahedra(), "pyramids");
 }
 
 TEST(VtuWriter, WallSurfaceHoldsTheChosenPatchesWithTheirFaceFieldAndArea) {
