@@ -14,10 +14,11 @@
 
 namespace autopilot_test {
 
-// SD-03-like layout of vehicles/sd03.json: units at (+-1.3, +-1.3) m, upper and lower rotors
+// SD-03-like layout and inertia (about that of the solids in vehicles/sd03.json): units at
+// (+-1.3, +-1.3) m, upper and lower rotors
 // 0.3 m apart, axes +y, spins contra-rotating and alternating around the square.
 inline flight::Vehicle make_x8(const Eigen::Vector3d& center_of_mass_m = Eigen::Vector3d(0, 0.1, 0),
-                               const Eigen::Vector3d& inertia_diagonal = Eigen::Vector3d(650, 1050, 720)) {
+                               const Eigen::Vector3d& inertia_diagonal = Eigen::Vector3d(97, 211, 202)) {
   flight::Vehicle v;
   v.name = "test_x8";
   v.source_file = "(test)";

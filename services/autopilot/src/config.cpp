@@ -171,13 +171,13 @@ AutopilotConfig load_autopilot_config(const std::string& path) {
   return parse_autopilot_config(flight::ConfigNode::load_file(path));
 }
 
-nlohmann::json default_autopilot_config_document() {
-  nlohmann::json parameters = nlohmann::json::object();
+nlohmann::ordered_json default_autopilot_config_document() {
+  nlohmann::ordered_json parameters = nlohmann::ordered_json::object();
   for (const ParameterSpec& spec : parameter_table())
-    parameters[spec.name] = {{"value", spec.default_value}, {"default", spec.default_value},
-                             {"min", spec.min},           {"max", spec.max},
-                             {"unit", spec.unit},         {"description", spec.description}};
-  return {{"description",
+    parameters[spec.name] = nlohmann::ordered_json{
+        {"value", spec.default_value}, {"default", spec.default_value}, {"min", spec.min},
+        {"max", spec.max},             {"unit", spec.unit},             {"description", spec.description}};
+  return nlohmann::ordered_json{{"description",
            "Autopilot design parameters (services/autopilot/README.md): closed-loop bandwidths "
            "and damping from which the gains are derived by pole placement on the linear SISO "
            "models of the paper's eqs. 9-12. Optional \"overrides\": {\"<loop>\": {\"kp\": .., "

@@ -64,6 +64,6 @@ AutopilotConfig load_autopilot_config(const std::string& path);
 AutopilotConfig parse_autopilot_config(flight::ConfigNode root);
 
 // The whole documented file with every default (what deploy/autopilot.json holds).
-nlohmann::json default_autopilot_config_document();
+nlohmann::ordered_json default_autopilot_config_document();
 
 }  // namespace autopilot
