@@ -2,13 +2,13 @@
 // Checks that a configuration error's one-line message says what it must: the file, the key
 // path and what was expected (and what was found).
 
-#include "flight/json_config.hpp"
-
 #include <gtest/gtest.h>
 
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "flight/json_config.hpp"
 
 namespace flight_test {
 

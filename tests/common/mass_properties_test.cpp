@@ -2,25 +2,25 @@
 // against a second implementation: Monte-Carlo integration over the same solids with its own
 // point-in-solid tests (no shared formula), compared within five standard errors.
 
-#include "flight/vehicle.hpp"
-#include "solid_geometry.hpp"
-
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <random>
 
+#include "flight/vehicle.hpp"
+#include "solid_geometry.hpp"
+
 namespace {
 
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
 using flight::MassProperties;
 using flight::Solid;
 using flight_test::enclosing_half_width;
 using flight_test::solid_contains;
-using Eigen::Matrix3d;
-using Eigen::Vector3d;
 
 constexpr double pi = 3.14159265358979323846;
 
@@ -89,7 +89,8 @@ MonteCarloMoments monte_carlo(const std::vector<Solid>& solids, const Vector3d& 
   const double box_volume = span.prod();
   std::array<double, 13> sum{}, sum_squares{};
   for (long n = 0; n < samples; ++n) {
-    const Vector3d point = lower + span.cwiseProduct(Vector3d(uniform.next(), uniform.next(), uniform.next()));
+    const Vector3d point =
+        lower + span.cwiseProduct(Vector3d(uniform.next(), uniform.next(), uniform.next()));
     int count = 0;
     for (const Solid& s : solids) count += solid_contains(s, point) ? 1 : 0;
     if (count == 0) continue;
@@ -172,9 +173,10 @@ TEST(MassProperties, ObliqueCylinderMatchesMonteCarloIntegrationWithProductsOfIn
 TEST(MassProperties, OverlappingCompositeMatchesMonteCarloAboutTheCentreOfMass) {
   // Two overlapping, differently oriented parts: checks the centre of mass, the parallel-axis
   // shifts and the density scaling together (overlaps count twice on both sides).
-  const std::vector<Solid> solids{ellipsoid(Vector3d(0.0, 0.0, 0.0), Vector3d(1.0, 0.5, 0.4)),
-                                  cylinder(Vector3d(0.6, 0.3, 0.2), 0.1, 2.0, Vector3d(1.0, 0.0, 1.0)),
-                                  box(Vector3d(-0.5, -0.6, 0.0), Vector3d(1.2, 0.1, 0.5))};
+  const std::vector<Solid> solids{
+      ellipsoid(Vector3d(0.0, 0.0, 0.0), Vector3d(1.0, 0.5, 0.4)),
+      cylinder(Vector3d(0.6, 0.3, 0.2), 0.1, 2.0, Vector3d(1.0, 0.0, 1.0)),
+      box(Vector3d(-0.5, -0.6, 0.0), Vector3d(1.2, 0.1, 0.5))};
   const double mass_kg = 50.0;
   const MassProperties p = flight::compute_mass_properties(solids, mass_kg);
   const Vector3d lower(-1.5, -0.7, -0.8), upper(1.4, 0.6, 1.0);
@@ -202,7 +204,8 @@ TEST(MassProperties, OverlappingCompositeMatchesMonteCarloAboutTheCentreOfMass) 
 
 TEST(MassProperties, SolidSphereHasTwoFifthsMRSquared) {
   const double radius = 0.8, mass = 12.0;
-  const MassProperties p = flight::compute_mass_properties({ellipsoid(Vector3d(1, 2, 3), Vector3d::Constant(radius))}, mass);
+  const MassProperties p = flight::compute_mass_properties(
+      {ellipsoid(Vector3d(1, 2, 3), Vector3d::Constant(radius))}, mass);
   EXPECT_NEAR(p.volume_m3, 4.0 / 3.0 * pi * radius * radius * radius, 1e-14);
   EXPECT_TRUE(p.inertia_kg_m2.isApprox(0.4 * mass * radius * radius * Matrix3d::Identity(), 1e-14));
   EXPECT_TRUE(p.center_of_mass_m.isApprox(Vector3d(1, 2, 3), 1e-15));
@@ -210,16 +213,19 @@ TEST(MassProperties, SolidSphereHasTwoFifthsMRSquared) {
 
 TEST(MassProperties, CubeHasMASquaredOverSix) {
   const double edge = 0.5, mass = 3.0;
-  const MassProperties p = flight::compute_mass_properties({box(Vector3d::Zero(), Vector3d::Constant(edge))}, mass);
+  const MassProperties p =
+      flight::compute_mass_properties({box(Vector3d::Zero(), Vector3d::Constant(edge))}, mass);
   EXPECT_TRUE(p.inertia_kg_m2.isApprox(mass * edge * edge / 6.0 * Matrix3d::Identity(), 1e-14));
 }
 
 TEST(MassProperties, TiltedCylinderHasTextbookPrincipalMomentsAboutItsAxis) {
   const double radius = 0.2, length = 1.5, mass = 7.0;
   const Vector3d axis = Vector3d(0.3, -0.5, 0.8).normalized();
-  const MassProperties p = flight::compute_mass_properties({cylinder(Vector3d(0.1, 0.0, 0.0), radius, length, axis)}, mass);
-  const double axial = mass * radius * radius / 2.0;                                   // m R^2 / 2
-  const double transverse = mass * (3.0 * radius * radius + length * length) / 12.0;   // m (3R^2 + h^2) / 12
+  const MassProperties p = flight::compute_mass_properties(
+      {cylinder(Vector3d(0.1, 0.0, 0.0), radius, length, axis)}, mass);
+  const double axial = mass * radius * radius / 2.0;  // m R^2 / 2
+  const double transverse =
+      mass * (3.0 * radius * radius + length * length) / 12.0;          // m (3R^2 + h^2) / 12
   EXPECT_TRUE((p.inertia_kg_m2 * axis).isApprox(axial * axis, 1e-13));  // the axis is principal
   const Eigen::SelfAdjointEigenSolver<Matrix3d> eigen(p.inertia_kg_m2);
   EXPECT_NEAR(eigen.eigenvalues()(0), axial, 1e-13 * transverse);
@@ -229,7 +235,8 @@ TEST(MassProperties, TiltedCylinderHasTextbookPrincipalMomentsAboutItsAxis) {
 
 TEST(MassProperties, LongThinCylinderTendsToTheRodFormula) {
   const double length = 3.0, mass = 2.0;
-  const MassProperties p = flight::compute_mass_properties({cylinder(Vector3d::Zero(), 1e-4, length, Vector3d::UnitX())}, mass);
+  const MassProperties p = flight::compute_mass_properties(
+      {cylinder(Vector3d::Zero(), 1e-4, length, Vector3d::UnitX())}, mass);
   const double radius_term = mass * 1e-4 * 1e-4;  // [kg m^2] m R^2, what the rod formula omits
   EXPECT_NEAR(p.inertia_kg_m2(1, 1), mass * length * length / 12.0, radius_term);  // m L^2 / 12
   EXPECT_NEAR(p.inertia_kg_m2(2, 2), mass * length * length / 12.0, radius_term);
@@ -245,7 +252,8 @@ TEST(MassProperties, DumbbellOfTwoSpheresFollowsTheParallelAxisTheorem) {
   const double each = mass / 2.0;
   EXPECT_TRUE(p.center_of_mass_m.isApprox(Vector3d(0.0, 1.0, 0.0), 1e-15));
   EXPECT_NEAR(p.inertia_kg_m2(0, 0), 2.0 * 0.4 * each * radius * radius, 1e-13);
-  EXPECT_NEAR(p.inertia_kg_m2(1, 1), 2.0 * (0.4 * each * radius * radius + each * half_distance * half_distance), 1e-13);
+  EXPECT_NEAR(p.inertia_kg_m2(1, 1),
+              2.0 * (0.4 * each * radius * radius + each * half_distance * half_distance), 1e-13);
   EXPECT_NEAR(p.inertia_kg_m2(2, 2), p.inertia_kg_m2(1, 1), 1e-13);
 }
 

@@ -1,20 +1,20 @@
 // The vehicle file: vehicles/sd03.json loads into a plausible SD-03-like body, and bad files
 // are refused with a message naming the file, the key path and what was expected.
 
-#include "config_error_expectation.hpp"
-#include "flight/json_config.hpp"
-#include "flight/vehicle.hpp"
-#include "solid_geometry.hpp"
+#include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <Eigen/Eigenvalues>
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <string>
-#include <unistd.h>
 #include <vector>
+
+#include "config_error_expectation.hpp"
+#include "flight/json_config.hpp"
+#include "flight/vehicle.hpp"
+#include "solid_geometry.hpp"
 
 namespace {
 
@@ -136,8 +136,9 @@ TEST(VehicleFile, RefusesNegativeEllipsoidSemiAxis) {
 }
 
 TEST(VehicleFile, RefusesZeroBoxEdge) {
-  expect_refused([](json& d) { d["airframe"].back()["size_m"][2] = 0.0; },
-                 {"airframe[20].size_m[2]: expected a positive edge length (at least 1e-06 m), found 0"});
+  expect_refused(
+      [](json& d) { d["airframe"].back()["size_m"][2] = 0.0; },
+      {"airframe[20].size_m[2]: expected a positive edge length (at least 1e-06 m), found 0"});
 }
 
 TEST(VehicleFile, RefusesAThirdSizeOnACylinder) {
@@ -146,18 +147,25 @@ TEST(VehicleFile, RefusesAThirdSizeOnACylinder) {
 }
 
 TEST(VehicleFile, RefusesANonUnitCylinderAxis) {
-  expect_refused([](json& d) { d["airframe"][3]["axis"] = {0.0, 0.9, 0.0}; },
-                 {"airframe[3].axis: expected a unit vector", "found |axis| = 0.9"});
+  expect_refused(
+      [](json& d) {
+        d["airframe"][3]["axis"] = {0.0, 0.9, 0.0};
+      },
+      {"airframe[3].axis: expected a unit vector", "found |axis| = 0.9"});
 }
 
 TEST(VehicleFile, RefusesAnAxisOnAnEllipsoid) {
-  expect_refused([](json& d) { d["airframe"][0]["axis"] = {1.0, 0.0, 0.0}; },
-                 {"airframe[0]: unknown key(s): axis"});
+  expect_refused(
+      [](json& d) {
+        d["airframe"][0]["axis"] = {1.0, 0.0, 0.0};
+      },
+      {"airframe[0]: unknown key(s): axis"});
 }
 
 TEST(VehicleFile, RefusesAnUnknownSolidKind) {
-  expect_refused([](json& d) { d["airframe"][0]["kind"] = "sphere"; },
-                 {"airframe[0].kind: expected one of \"ellipsoid\", \"box\", \"cylinder\", found \"sphere\""});
+  expect_refused(
+      [](json& d) { d["airframe"][0]["kind"] = "sphere"; },
+      {"airframe[0].kind: expected one of \"ellipsoid\", \"box\", \"cylinder\", found \"sphere\""});
 }
 
 TEST(VehicleFile, RefusesAnEmptyAirframe) {
@@ -166,12 +174,16 @@ TEST(VehicleFile, RefusesAnEmptyAirframe) {
 }
 
 TEST(VehicleFile, RefusesANonUnitRotorAxis) {
-  expect_refused([](json& d) { d["rotors"][3]["axis"] = {0.0, 1.0, 0.1}; },
-                 {"rotors[3].axis: expected a unit vector", "found |axis| = 1.00499"});
+  expect_refused(
+      [](json& d) {
+        d["rotors"][3]["axis"] = {0.0, 1.0, 0.1};
+      },
+      {"rotors[3].axis: expected a unit vector", "found |axis| = 1.00499"});
 }
 
 TEST(VehicleFile, RefusesZeroSpin) {
-  expect_refused([](json& d) { d["rotors"][2]["spin"] = 0; }, {"rotors[2].spin: expected +1 or -1", "found 0"});
+  expect_refused([](json& d) { d["rotors"][2]["spin"] = 0; },
+                 {"rotors[2].spin: expected +1 or -1", "found 0"});
 }
 
 TEST(VehicleFile, RefusesSpinOfTwo) {
@@ -180,9 +192,10 @@ TEST(VehicleFile, RefusesSpinOfTwo) {
 }
 
 TEST(VehicleFile, RefusesAnUnresolvedPropellerName) {
-  expect_refused([](json& d) { d["rotors"][5]["propeller"] = "big_prop"; },
-                 {"rotors[5].propeller: expected the name of a propeller in \"propellers\" (\"sd03_prop\"), "
-                  "found \"big_prop\""});
+  expect_refused(
+      [](json& d) { d["rotors"][5]["propeller"] = "big_prop"; },
+      {"rotors[5].propeller: expected the name of a propeller in \"propellers\" (\"sd03_prop\"), "
+       "found \"big_prop\""});
 }
 
 TEST(VehicleFile, RefusesADuplicateUnitLevelPair) {
@@ -206,13 +219,15 @@ TEST(VehicleFile, RefusesSevenRotors) {
 }
 
 TEST(VehicleFile, RefusesAMisspeltRotorKey) {
-  expect_refused([](json& d) { d["rotors"][6]["spin_sense"] = 1; }, {"rotors[6]: unknown key(s): spin_sense"});
+  expect_refused([](json& d) { d["rotors"][6]["spin_sense"] = 1; },
+                 {"rotors[6]: unknown key(s): spin_sense"});
 }
 
 TEST(VehicleFile, RefusesMalformedNacaDesignations) {
   for (const std::string bad : {"441", "44a2", "NACA4412", "44120"})
     expect_refused([&](json& d) { d["propellers"]["sd03_prop"]["section"] = bad; },
-                   {"propellers.sd03_prop.section: expected a NACA four-digit designation", "found \"" + bad + "\""});
+                   {"propellers.sd03_prop.section: expected a NACA four-digit designation",
+                    "found \"" + bad + "\""});
 }
 
 TEST(VehicleFile, RefusesNacaSectionsWithoutThicknessOrCamberPosition) {
@@ -235,13 +250,15 @@ TEST(VehicleFile, RefusesZeroPropellerRadius) {
 }
 
 TEST(VehicleFile, RefusesAHubOutsideTheTip) {
-  expect_refused([](json& d) { d["propellers"]["sd03_prop"]["hub_radius_m"] = 0.8; },
-                 {"propellers.sd03_prop.hub_radius_m: expected less than radius_m = 0.7 m, found 0.8"});
+  expect_refused(
+      [](json& d) { d["propellers"]["sd03_prop"]["hub_radius_m"] = 0.8; },
+      {"propellers.sd03_prop.hub_radius_m: expected less than radius_m = 0.7 m, found 0.8"});
 }
 
 TEST(VehicleFile, RefusesAMaximumSpeedBelowTheMinimum) {
   expect_refused([](json& d) { d["propellers"]["sd03_prop"]["max_speed_rad_s"] = 50.0; },
-                 {"propellers.sd03_prop.max_speed_rad_s: expected more than min_speed_rad_s = 60 rad/s, found 50"});
+                 {"propellers.sd03_prop.max_speed_rad_s: expected more than min_speed_rad_s = 60 "
+                  "rad/s, found 50"});
 }
 
 TEST(VehicleFile, RefusesAFractionalBladeCount) {
@@ -266,7 +283,8 @@ TEST(VehicleFile, RefusesADragCoefficientOfTheWrongType) {
 
 TEST(VehicleFile, RefusesAFileThatIsNotJson) {
   const TemporaryVehicleFile file("{\"name\": \"sd03_like\",");
-  expect_config_error([&] { flight::load_vehicle(file.path()); }, {file.path() + ": not valid JSON"});
+  expect_config_error([&] { flight::load_vehicle(file.path()); },
+                      {file.path() + ": not valid JSON"});
 }
 
 }  // namespace

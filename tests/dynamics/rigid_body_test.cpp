@@ -41,9 +41,7 @@ Matrix3d full_tensor(const Vector3d& principal_kg_m2, const Matrix3d& axes) {
 }
 
 // Angle [rad] of the rotation that takes attitude a to attitude b.
-double angle_between(const Quaterniond& a, const Quaterniond& b) {
-  return a.angularDistance(b);
-}
+double angle_between(const Quaterniond& a, const Quaterniond& b) { return a.angularDistance(b); }
 
 // Runs `steps` steps with constant loads; calls `observe(time, state)` after each step.
 RigidBodyState simulate(const RigidBody& body, RigidBodyState state, const Vector3d& force_N,
@@ -96,7 +94,7 @@ TEST(RigidBody, SpinUpUnderConstantTorqueAboutPrincipalAxisIsLinearInTime) {
   const RigidBodyState end =
       simulate(body, RigidBodyState{}, no_force, Vector3d(0.0, torque_Nm, 0.0), steps);
   const double t = steps * flight_step_s;
-  const double rate_exact = torque_Nm * t / principal.y();                // w = T t / I
+  const double rate_exact = torque_Nm * t / principal.y();               // w = T t / I
   const double angle_exact = torque_Nm * t * t / (2.0 * principal.y());  // theta = T t^2 / (2 I)
   EXPECT_NEAR(end.angular_velocity_rad_s.y(), rate_exact, 1e-12 * rate_exact);
   EXPECT_NEAR(end.angular_velocity_rad_s.x(), 0.0, 1e-15);
@@ -110,7 +108,8 @@ TEST(RigidBody, TorqueAlongPrincipalAxisOfFullTensorSpinsUpAboutThatAxis) {
   const Vector3d principal(1.0, 2.0, 3.0);
   const Matrix3d inertia = full_tensor(principal, axes);
   // The tensor really is full: every product of inertia is large.
-  ASSERT_GT(std::min({std::abs(inertia(0, 1)), std::abs(inertia(0, 2)), std::abs(inertia(1, 2))}), 0.1);
+  ASSERT_GT(std::min({std::abs(inertia(0, 1)), std::abs(inertia(0, 2)), std::abs(inertia(1, 2))}),
+            0.1);
   const RigidBody body(5.0, inertia, no_gravity);
   const double torque_Nm = 0.4;
   const Vector3d axis = axes.col(1);  // the intermediate principal axis, in body coordinates
@@ -170,9 +169,11 @@ TEST(RigidBody, TorqueFreeAsymmetricBodyConservesEnergyAndWorldAngularMomentum) 
   double worst_energy = 0.0, worst_momentum = 0.0;
   const RigidBodyState end =
       simulate(body, state, no_force, no_torque, 10000, [&](double, const RigidBodyState& s) {
-        worst_energy = std::max(worst_energy, std::abs(body.kinetic_energy_J(s) / energy_start - 1.0));
-        worst_momentum = std::max(worst_momentum, (body.angular_momentum_world_kg_m2_s(s) - momentum_start).norm() /
-                                                      momentum_start.norm());
+        worst_energy =
+            std::max(worst_energy, std::abs(body.kinetic_energy_J(s) / energy_start - 1.0));
+        worst_momentum = std::max(worst_momentum,
+                                  (body.angular_momentum_world_kg_m2_s(s) - momentum_start).norm() /
+                                      momentum_start.norm());
       });
   EXPECT_LT(worst_energy, 1e-9);
   EXPECT_LT(worst_momentum, 1e-9);
@@ -193,7 +194,8 @@ SpinRun spin_about(int spin_axis, const Vector3d& perturbation_rad_s, double dur
   state.angular_velocity_rad_s = perturbation_rad_s;
   state.angular_velocity_rad_s[spin_axis] = 1.0;
   SpinRun run;
-  simulate(body, state, no_force, no_torque, static_cast<int>(std::lround(duration_s / flight_step_s)),
+  simulate(body, state, no_force, no_torque,
+           static_cast<int>(std::lround(duration_s / flight_step_s)),
            [&](double t, const RigidBodyState& s) {
              run.time_s.push_back(t);
              run.rate_rad_s.push_back(s.angular_velocity_rad_s);
@@ -209,7 +211,7 @@ double largest_cone_angle(const SpinRun& run, int spin_axis) {
 }
 
 TEST(RigidBody, IntermediateAxisSpinFlipsAtTheLinearisedGrowthTime) {
-  const double i1 = 1.0, i2 = 2.0, i3 = 3.0, spin = 1.0, epsilon = 1e-6;  // [kg m^2], [rad/s]
+  const double i1 = 1.0, i2 = 2.0, i3 = 3.0, spin = 1.0, epsilon = 1e-6;      // [kg m^2], [rad/s]
   const double growth = spin * std::sqrt((i2 - i1) * (i3 - i2) / (i1 * i3));  // [1/s]
   // Perturb along the unstable eigenvector of the linearisation, (1, 0, -k) epsilon.
   const double k = std::sqrt(i1 * (i2 - i1) / (i3 * (i3 - i2)));
@@ -230,7 +232,7 @@ TEST(RigidBody, IntermediateAxisSpinFlipsAtTheLinearisedGrowthTime) {
 }
 
 TEST(RigidBody, SpinsAboutLargestAndSmallestAxesStayInsideASmallCone) {
-  const double epsilon = 1e-6;  // [rad/s] the same size of perturbation as the flip test
+  const double epsilon = 1e-6;     // [rad/s] the same size of perturbation as the flip test
   const double duration_s = 40.0;  // longer than the intermediate axis needs to flip
   const SpinRun smallest = spin_about(0, Vector3d(0.0, epsilon, -epsilon), duration_s);
   const SpinRun largest = spin_about(2, Vector3d(epsilon, -epsilon, 0.0), duration_s);
@@ -259,7 +261,8 @@ TEST(RigidBody, TorqueFreeSymmetricTopPrecessesAsTheExactSolution) {
     const Vector3d rate_exact(transverse.real(), transverse.imag(), w3);
     worst_rate = std::max(worst_rate, (s.angular_velocity_rad_s - rate_exact).norm());
     const Quaterniond exact =
-        Quaterniond(Eigen::AngleAxisd(t * momentum_world.norm() / i1, momentum_world.normalized())) *
+        Quaterniond(
+            Eigen::AngleAxisd(t * momentum_world.norm() / i1, momentum_world.normalized())) *
         start.orientation * Quaterniond(Eigen::AngleAxisd(-body_precession * t, Vector3d::UnitZ()));
     worst_angle = std::max(worst_angle, angle_between(s.orientation, exact));
   });
@@ -278,7 +281,8 @@ double symmetric_top_attitude_error(double dt_s, double duration_s) {
   const int steps = static_cast<int>(std::lround(duration_s / dt_s));
   for (int k = 0; k < steps; ++k) state = body.step(state, no_force, no_torque, dt_s);
   const Quaterniond exact =
-      Quaterniond(Eigen::AngleAxisd(duration_s * momentum_world.norm() / i1, momentum_world.normalized())) *
+      Quaterniond(
+          Eigen::AngleAxisd(duration_s * momentum_world.norm() / i1, momentum_world.normalized())) *
       Quaterniond(Eigen::AngleAxisd(-body_precession * duration_s, Vector3d::UnitZ()));
   return angle_between(state.orientation, exact);
 }

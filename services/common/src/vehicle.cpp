@@ -1,13 +1,13 @@
 #include "flight/vehicle.hpp"
 
-#include "flight/frames.hpp"
-#include "flight/json_config.hpp"
-
 #include <array>
 #include <cmath>
 #include <map>
 #include <sstream>
 #include <stdexcept>
+
+#include "flight/frames.hpp"
+#include "flight/json_config.hpp"
 
 namespace flight {
 
@@ -67,9 +67,12 @@ SolidMoments cylinder_moments(const Solid& solid) {
 
 SolidMoments moments_of(const Solid& solid) {
   switch (solid.kind) {
-    case Solid::Kind::ellipsoid: return ellipsoid_moments(solid);
-    case Solid::Kind::box: return box_moments(solid);
-    case Solid::Kind::cylinder: return cylinder_moments(solid);
+    case Solid::Kind::ellipsoid:
+      return ellipsoid_moments(solid);
+    case Solid::Kind::box:
+      return box_moments(solid);
+    case Solid::Kind::cylinder:
+      return cylinder_moments(solid);
   }
   throw std::invalid_argument("compute_mass_properties: unknown solid kind");
 }
@@ -98,8 +101,9 @@ MassProperties compute_mass_properties(const std::vector<Solid>& solids, double 
   result.center_of_mass_m = first_moment / result.volume_m3;
   Eigen::Matrix3d inertia_per_density = Eigen::Matrix3d::Zero();  // [m^5]
   for (const SolidMoments& part : parts)
-    inertia_per_density += part.inertia_per_density_m5 +
-                           parallel_axis_shift(part.volume_m3, part.centroid_m - result.center_of_mass_m);
+    inertia_per_density +=
+        part.inertia_per_density_m5 +
+        parallel_axis_shift(part.volume_m3, part.centroid_m - result.center_of_mass_m);
   const double density_kg_m3 = mass_kg / result.volume_m3;
   result.mass_kg = mass_kg;
   result.inertia_kg_m2 = density_kg_m3 * inertia_per_density;
@@ -114,12 +118,12 @@ MassProperties compute_mass_properties(const std::vector<Solid>& solids, double 
 // ---------------------------------------------------------------------------------------
 namespace {
 
-constexpr double max_extent_m = 1000.0;         // [m] bound on any position or size
-constexpr double min_size_m = 1e-6;             // [m] a solid dimension must be positive
-constexpr double unit_axis_tolerance = 1e-6;    // [-] allowed | |axis| - 1 |
-constexpr int rotor_count = 8;                  // RotorCommand.rotor_speed[8] in idl/flight.idl
-constexpr int unit_count = 4;                   // coaxial units
-constexpr int levels_per_unit = 2;              // 0 upper, 1 lower
+constexpr double max_extent_m = 1000.0;       // [m] bound on any position or size
+constexpr double min_size_m = 1e-6;           // [m] a solid dimension must be positive
+constexpr double unit_axis_tolerance = 1e-6;  // [-] allowed | |axis| - 1 |
+constexpr int rotor_count = 8;                // RotorCommand.rotor_speed[8] in idl/flight.idl
+constexpr int unit_count = 4;                 // coaxial units
+constexpr int levels_per_unit = 2;            // 0 upper, 1 lower
 
 std::string format(double value) {
   std::ostringstream out;
@@ -151,9 +155,11 @@ Eigen::Vector3d solid_size(ConfigNode& node, Solid::Kind kind) {
   const auto size = node.numbers("size_m", 3, 3, 0.0, max_extent_m, "m");
   // What each entry means; an empty meaning is an unused entry, which must be 0.
   const std::array<std::string, 3> meaning =
-      kind == Solid::Kind::ellipsoid ? std::array<std::string, 3>{"semi-axis", "semi-axis", "semi-axis"}
-      : kind == Solid::Kind::box     ? std::array<std::string, 3>{"edge length", "edge length", "edge length"}
-                                     : std::array<std::string, 3>{"radius", "length", ""};
+      kind == Solid::Kind::ellipsoid
+          ? std::array<std::string, 3>{"semi-axis", "semi-axis", "semi-axis"}
+      : kind == Solid::Kind::box
+          ? std::array<std::string, 3>{"edge length", "edge length", "edge length"}
+          : std::array<std::string, 3>{"radius", "length", ""};
   for (std::size_t i = 0; i < 3; ++i) {
     const std::string item = "size_m[" + std::to_string(i) + "]";
     if (meaning[i].empty() && size[i] != 0.0)
@@ -177,7 +183,8 @@ Solid read_solid(ConfigNode node) {
   solid.size_m = solid_size(node, solid.kind);
   // Only a cylinder has an axis; ellipsoids and boxes are aligned with the geometry axes,
   // so an "axis" on them is refused by finish() rather than silently ignored.
-  solid.axis = solid.kind == Solid::Kind::cylinder ? unit_axis(node, "axis") : Eigen::Vector3d::Zero();
+  solid.axis =
+      solid.kind == Solid::Kind::cylinder ? unit_axis(node, "axis") : Eigen::Vector3d::Zero();
   node.finish();
   return solid;
 }
@@ -198,13 +205,15 @@ void require_naca_four_digit(const ConfigNode& node, const std::string& key,
   bool digits = section.size() == 4;
   for (const char c : section) digits = digits && c >= '0' && c <= '9';
   if (!digits)
-    node.fail(key, "expected a NACA four-digit designation such as \"4412\", found \"" + section + "\"");
+    node.fail(key,
+              "expected a NACA four-digit designation such as \"4412\", found \"" + section + "\"");
   if (section.substr(2) == "00")
     node.fail(key, "expected a NACA section with a thickness (last two digits > 0), found \"" +
                        section + "\"");
   if (section[0] != '0' && section[1] == '0')
-    node.fail(key, "expected a camber position (second digit 1-9) for a cambered NACA section, found \"" +
-                       section + "\"");
+    node.fail(
+        key, "expected a camber position (second digit 1-9) for a cambered NACA section, found \"" +
+                 section + "\"");
 }
 
 Propeller read_propeller(ConfigNode node, const std::string& name) {
@@ -226,8 +235,9 @@ Propeller read_propeller(ConfigNode node, const std::string& name) {
   p.min_speed_rad_s = node.number("min_speed_rad_s", 0.0, 1e4, "rad/s");
   p.max_speed_rad_s = node.number("max_speed_rad_s", 0.0, 1e4, "rad/s");
   if (p.max_speed_rad_s <= p.min_speed_rad_s)
-    node.fail("max_speed_rad_s", "expected more than min_speed_rad_s = " + format(p.min_speed_rad_s) +
-                                     " rad/s, found " + format(p.max_speed_rad_s));
+    node.fail("max_speed_rad_s",
+              "expected more than min_speed_rad_s = " + format(p.min_speed_rad_s) +
+                  " rad/s, found " + format(p.max_speed_rad_s));
   node.finish();
   return p;
 }
@@ -287,10 +297,11 @@ void require_rotor_order(const ConfigNode& file, const std::vector<Rotor>& rotor
     by_slot[{r.unit, r.level}] = i;
     const int expected = static_cast<int>(i);
     if (levels_per_unit * r.unit + r.level != expected)
-      file.fail(here, "expected unit " + std::to_string(expected / levels_per_unit) + ", level " +
-                          std::to_string(expected % levels_per_unit) +
-                          " here (rotor order of idl/flight.idl: index = 2 unit + level), found unit " +
-                          std::to_string(r.unit) + ", level " + std::to_string(r.level));
+      file.fail(here,
+                "expected unit " + std::to_string(expected / levels_per_unit) + ", level " +
+                    std::to_string(expected % levels_per_unit) +
+                    " here (rotor order of idl/flight.idl: index = 2 unit + level), found unit " +
+                    std::to_string(r.unit) + ", level " + std::to_string(r.level));
   }
 }
 
@@ -304,7 +315,8 @@ Vehicle load_vehicle(const std::string& path) {
   v.description = file.string_or("description", "");
   v.mass_kg = file.number("mass_kg", 0.01, 1e5, "kg");
   v.reference_length_m = file.number("reference_length_m", 0.01, max_extent_m, "m");
-  for (ConfigNode& solid : file.objects("airframe", 1, 1000)) v.airframe.push_back(read_solid(solid));
+  for (ConfigNode& solid : file.objects("airframe", 1, 1000))
+    v.airframe.push_back(read_solid(solid));
   v.fuselage_drag = read_fuselage_drag(file.object("fuselage_drag"));
   v.propellers = read_propellers(file.object("propellers"));
   for (ConfigNode& rotor : file.objects("rotors", rotor_count, rotor_count))
@@ -318,8 +330,8 @@ Vehicle load_vehicle(const std::string& path) {
 const Propeller& Vehicle::propeller_of(const Rotor& rotor) const {
   for (const Propeller& p : propellers)
     if (p.name == rotor.propeller) return p;
-  throw std::out_of_range(source_file + ": rotor \"" + rotor.name + "\" names unknown propeller \"" +
-                          rotor.propeller + "\"");
+  throw std::out_of_range(source_file + ": rotor \"" + rotor.name +
+                          "\" names unknown propeller \"" + rotor.propeller + "\"");
 }
 
 Eigen::Vector3d Vehicle::rotor_position_body(std::size_t rotor_index) const {

@@ -1,7 +1,6 @@
 #include "dynamics/rigid_body.hpp"
 
 #include <Eigen/Eigenvalues>
-
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -81,8 +80,9 @@ Accelerations RigidBody::accelerations(const RigidBodyState& state,
                                        const Eigen::Vector3d& torque_body_Nm) const {
   const Eigen::Vector3d& w = state.angular_velocity_rad_s;
   Accelerations result;
-  result.linear_m_s2 = force_world_N / mass_kg_ + gravity_world_m_s2_;        // Newton
-  result.angular_rad_s2 = inverse_inertia_ * (torque_body_Nm - w.cross(inertia_kg_m2_ * w));  // Euler
+  result.linear_m_s2 = force_world_N / mass_kg_ + gravity_world_m_s2_;  // Newton
+  result.angular_rad_s2 =
+      inverse_inertia_ * (torque_body_Nm - w.cross(inertia_kg_m2_ * w));  // Euler
   return result;
 }
 

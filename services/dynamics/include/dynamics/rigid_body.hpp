@@ -29,21 +29,22 @@
 namespace dynamics {
 
 struct RigidBodyState {
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();               // [m] CoM, world
-  Eigen::Vector3d velocity_m_s = Eigen::Vector3d::Zero();             // [m/s] CoM, world
-  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();    // [-] body to world
-  Eigen::Vector3d angular_velocity_rad_s = Eigen::Vector3d::Zero();   // [rad/s] body
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();              // [m] CoM, world
+  Eigen::Vector3d velocity_m_s = Eigen::Vector3d::Zero();            // [m/s] CoM, world
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();   // [-] body to world
+  Eigen::Vector3d angular_velocity_rad_s = Eigen::Vector3d::Zero();  // [rad/s] body
 };
 
 struct Accelerations {
-  Eigen::Vector3d linear_m_s2 = Eigen::Vector3d::Zero();      // [m/s^2] CoM, world
-  Eigen::Vector3d angular_rad_s2 = Eigen::Vector3d::Zero();   // [rad/s^2] body
+  Eigen::Vector3d linear_m_s2 = Eigen::Vector3d::Zero();     // [m/s^2] CoM, world
+  Eigen::Vector3d angular_rad_s2 = Eigen::Vector3d::Zero();  // [rad/s^2] body
 };
 
 class RigidBody {
  public:
   // The integrator, as data: its name and its order of accuracy (global error O(dt^4)).
-  static constexpr const char* integrator_name = "classical Runge-Kutta, quaternion renormalised per step";
+  static constexpr const char* integrator_name =
+      "classical Runge-Kutta, quaternion renormalised per step";
   static constexpr int integrator_order = 4;
 
   // Throws std::invalid_argument unless mass > 0 and the inertia is symmetric positive
@@ -60,8 +61,10 @@ class RigidBody {
                               const Eigen::Vector3d& torque_body_Nm) const;
 
   // Invariants of torque-free motion, for checks and for the recorder's diagnostics.
-  double kinetic_energy_J(const RigidBodyState& state) const;  // translation + rotation
-  Eigen::Vector3d angular_momentum_world_kg_m2_s(const RigidBodyState& state) const;  // about the CoM
+  // Kinetic energy [J] of translation and rotation; angular momentum about the CoM [kg m^2/s]
+  // in world axes (constant in torque-free motion).
+  double kinetic_energy_J(const RigidBodyState& state) const;
+  Eigen::Vector3d angular_momentum_world_kg_m2_s(const RigidBodyState& state) const;
 
   double mass_kg() const { return mass_kg_; }
   const Eigen::Matrix3d& inertia_kg_m2() const { return inertia_kg_m2_; }
