@@ -1,0 +1,5 @@
+file(GLOB bemt_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(bemt_tests ${bemt_test_sources})
+target_link_libraries(bemt_tests PRIVATE fluid_bemt GTest::gtest_main)
+flight_warnings(bemt_tests)
+gtest_discover_tests(bemt_tests)
