@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "flight/vehicle.hpp"
 #include "solid_geometry.hpp"
@@ -170,32 +172,61 @@ TEST(MassProperties, ObliqueCylinderMatchesMonteCarloIntegrationWithProductsOfIn
   expect_matches_monte_carlo(s, 14);
 }
 
-TEST(MassProperties, OverlappingCompositeMatchesMonteCarloAboutTheCentreOfMass) {
-  // Two overlapping, differently oriented parts: checks the centre of mass, the parallel-axis
-  // shifts and the density scaling together (overlaps count twice on both sides).
-  const std::vector<Solid> solids{
-      ellipsoid(Vector3d(0.0, 0.0, 0.0), Vector3d(1.0, 0.5, 0.4)),
-      cylinder(Vector3d(0.6, 0.3, 0.2), 0.1, 2.0, Vector3d(1.0, 0.0, 1.0)),
-      box(Vector3d(-0.5, -0.6, 0.0), Vector3d(1.2, 0.1, 0.5))};
-  const double mass_kg = 50.0;
+// Sum of independent estimates: values add, variances add.
+void accumulate(Estimate& total, const Estimate& part) {
+  total.value += part.value;
+  total.standard_error = std::hypot(total.standard_error, part.standard_error);
+}
+
+// Several solids, each sampled in its own enclosing box (so a thin disc is sampled as well
+// as the fuselage) with the moments taken about the composite's centre of mass; the sum
+// counts overlaps twice, as compute_mass_properties documents.
+// `sharpness`: the largest relative error of a principal moment the comparison may miss.
+void expect_composite_matches_monte_carlo(const std::vector<Solid>& solids, double mass_kg,
+                                          long samples_per_part, std::uint64_t seed,
+                                          double sharpness) {
   const MassProperties p = flight::compute_mass_properties(solids, mass_kg);
-  const Vector3d lower(-1.5, -0.7, -0.8), upper(1.4, 0.6, 1.0);
-  for (const Solid& s : solids) {  // the sampled box must enclose every solid
-    ASSERT_TRUE((s.center_m - enclosing_half_width(s) - lower).minCoeff() >= 0.0);
-    ASSERT_TRUE((upper - s.center_m - enclosing_half_width(s)).minCoeff() >= 0.0);
+  MonteCarloMoments mc;
+  for (const Solid& s : solids) {
+    const Vector3d half = enclosing_half_width(s);
+    const MonteCarloMoments part = monte_carlo({s}, s.center_m - half, s.center_m + half,
+                                               p.center_of_mass_m, samples_per_part, seed++);
+    accumulate(mc.volume, part.volume);
+    for (int i = 0; i < 3; ++i) accumulate(mc.first_moment[i], part.first_moment[i]);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) accumulate(mc.inertia[i][j], part.inertia[i][j]);
   }
-  const MonteCarloMoments mc = monte_carlo(solids, lower, upper, p.center_of_mass_m, 4'000'000, 21);
   const double k = tolerance_in_standard_errors;
   EXPECT_NEAR(p.volume_m3, mc.volume.value, k * mc.volume.standard_error);
   for (int i = 0; i < 3; ++i)
     EXPECT_NEAR(p.center_of_mass_m[i] * p.volume_m3, mc.first_moment[i].value,
-                k * mc.first_moment[i].standard_error);
+                k * mc.first_moment[i].standard_error)
+        << "first moment " << i;
   const double density = mass_kg / p.volume_m3;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       EXPECT_NEAR(p.inertia_kg_m2(i, j), density * mc.inertia[i][j].value,
                   k * density * mc.inertia[i][j].standard_error)
           << "inertia (" << i << ", " << j << ")";
+  for (int i = 0; i < 3; ++i)
+    EXPECT_LT(k * density * mc.inertia[i][i].standard_error, sharpness * p.inertia_kg_m2(i, i));
+}
+
+TEST(MassProperties, OverlappingCompositeMatchesMonteCarloAboutTheCentreOfMass) {
+  // Overlapping, differently oriented parts: checks the centre of mass, the parallel-axis
+  // shifts and the density scaling together (overlaps count twice on both sides).
+  expect_composite_matches_monte_carlo(
+      {ellipsoid(Vector3d(0.0, 0.0, 0.0), Vector3d(1.0, 0.5, 0.4)),
+       cylinder(Vector3d(0.6, 0.3, 0.2), 0.1, 2.0, Vector3d(1.0, 0.0, 1.0)),
+       box(Vector3d(-0.5, -0.6, 0.0), Vector3d(1.2, 0.1, 0.5))},
+      50.0, 1'000'000, 21, 1e-2);
+}
+
+TEST(MassProperties, Sd03AirframeMatchesMonteCarloOverAllItsSolids) {
+  const flight::Vehicle vehicle =
+      flight::load_vehicle(std::string(FLIGHT_SOURCE_DIR) + "/vehicles/sd03.json");
+  expect_composite_matches_monte_carlo(vehicle.airframe, vehicle.mass_kg, 300'000, 100,
+                                       2e-2);  // the thin oblique arms fill 5 % of their boxes
 }
 
 // ----------------------------------------------------------------------------------------
