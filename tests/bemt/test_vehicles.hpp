@@ -79,12 +79,13 @@ inline flight::Vehicle octorotor_vehicle(const flight::Propeller& propeller) {
   v.propellers.push_back(propeller);
   const double corners[4][2] = {{1.3, -1.3}, {1.3, 1.3}, {-1.3, 1.3}, {-1.3, -1.3}};
   const int upper_spin[4] = {1, -1, 1, -1};
+  const char* const unit_names[4] = {"FL", "FR", "RR", "RL"};
   for (int unit = 0; unit < 4; ++unit) {
     const Eigen::Vector3d upper(corners[unit][0], 0.45, corners[unit][1]);
     const Eigen::Vector3d lower(corners[unit][0], 0.15, corners[unit][1]);
-    v.rotors.push_back(make_rotor("u" + std::to_string(unit), unit, 0, upper, Eigen::Vector3d::UnitY(),
+    v.rotors.push_back(make_rotor(std::string(unit_names[unit]) + "_upper", unit, 0, upper, Eigen::Vector3d::UnitY(),
                                   upper_spin[unit], propeller.name));
-    v.rotors.push_back(make_rotor("l" + std::to_string(unit), unit, 1, lower, Eigen::Vector3d::UnitY(),
+    v.rotors.push_back(make_rotor(std::string(unit_names[unit]) + "_lower", unit, 1, lower, Eigen::Vector3d::UnitY(),
                                   -upper_spin[unit], propeller.name));
   }
   v.fuselage_drag.area_m2 = Eigen::Vector3d(0.86, 2.2, 1.4);
