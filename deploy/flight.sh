@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# Flies a scenario with the services as separate processes over DDS (DESIGN.md section 2):
+# dynamics, autopilot, fluid and the flight monitor. Sets the project up first.
+#
+#   deploy/flight.sh [--scenario FILE] [--fidelity bemt|resolved] [--end-time S] [--out DIR]
+#                    [--dds fastdds|cyclone] [--dds-fluid V] [--dds-dynamics V]
+#                    [--dds-autopilot V] [--dds-monitor V] [--domain ID] [--no-setup] [--quiet]
+#
+# Everything the flight writes goes to --out (default flights/<scenario>-<fidelity>):
+# history.csv, summary.json, and each service's log and statistics.
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${FLIGHT_BUILD_DIR:-$here/build}"
+
+scenario="$here/scenarios/turn.json"
+fidelity=bemt
+end_time=""
+out=""
+vendor_all="${FLIGHT_DDS_VENDOR:-fastdds}"
+declare -A vendor=()
+domain="${FLIGHT_DDS_DOMAIN:-0}"
+setup=1
+quiet=0
+step_timeout=""
+extra=()
+while (($#)); do
+  case "$1" in
+    --scenario) scenario="$2"; shift 2 ;;
+    --fidelity) fidelity="$2"; shift 2 ;;
+    --end-time) end_time="$2"; shift 2 ;;
+    --out) out="$2"; shift 2 ;;
+    --dds) vendor_all="$2"; shift 2 ;;
+    --dds-fluid) vendor[fluid]="$2"; shift 2 ;;
+    --dds-dynamics) vendor[dynamics]="$2"; shift 2 ;;
+    --dds-autopilot) vendor[autopilot]="$2"; shift 2 ;;
+    --dds-monitor) vendor[monitor]="$2"; shift 2 ;;
+    --domain) domain="$2"; shift 2 ;;
+    --step-timeout) step_timeout="$2"; shift 2 ;;
+    --no-setup) setup=0; shift ;;
+    --quiet) quiet=1; shift ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    *) echo "flight.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
+  esac
+done
+[[ -f "$scenario" ]] || { echo "flight.sh: scenario file not found: $scenario" >&2; exit 2; }
+if [[ $setup == 1 ]]; then "$here/deploy/setup.sh" --quiet; fi
+
+name="$(basename "$scenario" .json)"
+out="${out:-$here/flights/$name-$fidelity}"
+mkdir -p "$out"
+out="$(cd "$out" && pwd)"
+rm -f "$out"/history.csv "$out"/summary.json "$out"/*.log "$out"/*_stats.json
+
+common=(--scenario "$scenario" --fidelity "$fidelity" --domain "$domain")
+[[ -n "$end_time" ]] && common+=(--end-time "$end_time")
+[[ -n "$step_timeout" ]] && common+=(--step-timeout "$step_timeout")
+
+declare -A pid=()
+start() {  # role binary [args...]
+  local role="$1" binary="$2"; shift 2
+  local v="${vendor[$role]:-$vendor_all}"
+  "$build/$binary" --dds "$v" "${common[@]}" "$@" 2>"$out/$role.log" &
+  pid[$role]=$!
+}
+stop_all() { for r in "${!pid[@]}"; do kill "${pid[$r]}" 2>/dev/null || true; done; }
+# Ctrl-C: ask dynamics to end the flight cleanly at its next step; the others follow.
+trap 'kill -INT "${pid[dynamics]}" 2>/dev/null || true' INT
+trap 'stop_all' TERM
+
+[[ $quiet == 1 ]] && progress=(--no-progress) || progress=()
+start dynamics services/dynamics/service/dynamics --observers 1 --stats "$out/dynamics_stats.json"
+start autopilot services/autopilot/service/autopilot --observers 1 --stats "$out/autopilot_stats.json"
+start fluid services/fluid/service/fluid --observers 1 --stats "$out/fluid_stats.json"
+# The monitor's progress line goes to the terminal (stderr); its summary to stdout.
+"$build/services/recorder/flight_monitor" --dds "${vendor[monitor]:-$vendor_all}" "${common[@]}" \
+    --out "$out" "${progress[@]}" > "$out/summary.txt" &
+pid[monitor]=$!
+
+status=0
+failed=()
+for role in dynamics autopilot fluid monitor; do
+  if ! wait "${pid[$role]}"; then status=1; failed+=("$role"); fi
+done
+for role in dynamics autopilot fluid; do
+  [[ -s "$out/$role.log" ]] && sed "s/^/[$role] /" "$out/$role.log" >&2
+done
+if ((status)); then
+  echo "flight.sh: the flight failed (exit status non-zero from: ${failed[*]}); logs in $out" >&2
+  exit 1
+fi
+[[ $quiet == 1 ]] || cat "$out/summary.txt"
+echo "flight.sh: wrote $out/history.csv and $out/summary.json"

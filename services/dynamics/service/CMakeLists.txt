@@ -1,0 +1,8 @@
+add_library(dynamics_service STATIC dynamics_service.cpp)
+target_include_directories(dynamics_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dynamics_service PUBLIC flight_service dynamics_core flight_common)
+flight_warnings(dynamics_service)
+
+add_executable(dynamics main.cpp)
+target_link_libraries(dynamics PRIVATE dynamics_service)
+flight_warnings(dynamics)

@@ -1,0 +1,8 @@
+add_library(fluid_service STATIC fluid_service.cpp)
+target_include_directories(fluid_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fluid_service PUBLIC flight_service fluid_bemt fluid_loads flight_common)
+flight_warnings(fluid_service)
+
+add_executable(fluid main.cpp)
+target_link_libraries(fluid PRIVATE fluid_service)
+flight_warnings(fluid)

@@ -1,0 +1,105 @@
+#include "fluid_service.hpp"
+
+#include "bemt/bemt_model.hpp"
+#include "flight/json_config.hpp"
+#include "flight/scenario.hpp"
+#include "flight/vehicle.hpp"
+#include "service/convert.hpp"
+
+#include <chrono>
+
+namespace flight::fluid_service {
+namespace {
+
+class BemtFidelity final : public Fidelity {
+ public:
+  BemtFidelity(const Vehicle& vehicle, double air_density) : model_(vehicle, air_density) {}
+  fluid::AeroLoads compute(const fluid::BodyMotion& motion, std::span<const double> speeds,
+                           double) override {
+    return model_.compute(motion, speeds);
+  }
+  const char* name() const override { return "bemt"; }
+
+ private:
+  bemt::BemtModel model_;
+};
+
+}  // namespace
+
+std::unique_ptr<Fidelity> make_fidelity(const service::ServiceOptions& o) {
+  const Scenario scenario = load_scenario(o.scenario_path);
+  const Vehicle vehicle = load_vehicle(o.vehicle_path);
+  if (o.fidelity == "bemt") return std::make_unique<BemtFidelity>(vehicle, scenario.air_density_kg_m3);
+  throw ConfigError("--fidelity " + o.fidelity +
+                    ": the resolved CFD fidelity is not wired into the service yet (issue 4); "
+                    "use --fidelity bemt");
+}
+
+msg::BodyLoads to_message(std::uint64_t step, double time_s, const fluid::AeroLoads& loads) {
+  msg::BodyLoads m;
+  m.step = step;
+  m.time = time_s;
+  m.force = service::to_array(loads.force_world);
+  m.torque = service::to_array(loads.torque_body);
+  m.fuselage_force = service::to_array(loads.fuselage_force_world);
+  m.fuselage_torque = service::to_array(loads.fuselage_torque_body);
+  const std::size_t n = std::min<std::size_t>(loads.rotor_thrust_N.size(), m.rotor_thrust.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    m.rotor_force[i] = service::to_array(loads.rotor_force_world[i]);
+    m.rotor_torque[i] = service::to_array(loads.rotor_torque_body[i]);
+    m.rotor_thrust[i] = loads.rotor_thrust_N[i];
+    m.rotor_shaft_torque[i] = loads.rotor_shaft_torque_Nm[i];
+  }
+  return m;
+}
+
+std::uint64_t run(const service::ServiceOptions& o, bus::Participant& participant) {
+  std::unique_ptr<Fidelity> fidelity = make_fidelity(o);
+  const Vehicle vehicle = load_vehicle(o.vehicle_path);
+
+  bus::StepReader<msg::VehicleState> state_in(participant, "dynamics", o.timeouts);
+  bus::StepReader<msg::RotorCommand> command_in(participant, "autopilot", o.timeouts);
+  bus::Writer<msg::BodyLoads> loads_out(participant, bus::QosProfile::step_stream);
+  bus::Writer<msg::FluidStatus> status_out(participant, bus::QosProfile::step_stream);
+  bus::wait_for_matches(
+      {{[&] { return loads_out.matched_readers(); }, 1 + o.observers, "BodyLoads readers (dynamics)"},
+       {[&] { return status_out.matched_readers(); }, o.observers, "FluidStatus readers (observers)"},
+       {[&] { return state_in.matched_writers(); }, 1, "VehicleState writer (dynamics)"},
+       {[&] { return command_in.matched_writers(); }, 1, "RotorCommand writer (autopilot)"}},
+      o.timeouts.match, "fluid");
+
+  service::Stats stats;
+  std::vector<double> speeds(vehicle.rotors.size());
+  for (std::uint64_t k = 0;; ++k) {
+    const msg::VehicleState state = state_in.wait_for(k);
+    const msg::RotorCommand command = command_in.wait_for(k);
+    const auto start = std::chrono::steady_clock::now();
+    stats.begin_compute();
+    fluid::BodyMotion motion;
+    motion.position_world = service::to_vector(state.position);
+    motion.orientation = service::to_quaternion(state.orientation);
+    motion.velocity_world = service::to_vector(state.velocity);
+    motion.angular_velocity_body = service::to_vector(state.angular_velocity);
+    for (std::size_t i = 0; i < speeds.size(); ++i) speeds[i] = command.rotor_speed[i];
+    const fluid::AeroLoads loads = fidelity->compute(motion, speeds, state.time);
+    stats.end_compute();
+    loads_out.write(to_message(state.step, state.time, loads));
+    msg::FluidStatus status;
+    status.step = state.step;
+    status.time = state.time;
+    status.fidelity = fidelity->name();
+    status.inner_iterations = fidelity->inner_iterations();
+    status.residual_initial = fidelity->residual_initial();
+    status.residual_final = fidelity->residual_final();
+    status.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    status_out.write(status);
+    if (state.last) {
+      loads_out.wait_for_acknowledgments(std::chrono::seconds(5));
+      status_out.wait_for_acknowledgments(std::chrono::seconds(5));
+      stats.write(o.stats_path, "fluid");
+      return k;
+    }
+  }
+}
+
+}  // namespace flight::fluid_service

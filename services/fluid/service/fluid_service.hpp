@@ -1,0 +1,34 @@
+#pragma once
+// The fluid role. Driven by RotorCommand (STYLE.md 3); the VehicleState of the same step
+// comes first in the lock-step and is taken with it.
+//   in:  VehicleState (dynamics), RotorCommand (autopilot)
+//   out: BodyLoads (every step), FluidStatus (every step)
+#include "service/service.hpp"
+
+#include "fluid/loads.hpp"
+
+#include <memory>
+#include <span>
+
+namespace flight::fluid_service {
+
+// One fidelity of the fluid (DESIGN.md section 5): loads for a state and rotor speeds.
+class Fidelity {
+ public:
+  virtual ~Fidelity() = default;
+  virtual fluid::AeroLoads compute(const fluid::BodyMotion& motion,
+                                   std::span<const double> rotor_speed_rad_s, double time_s) = 0;
+  virtual const char* name() const = 0;
+  virtual std::uint32_t inner_iterations() const { return 0; }
+  virtual double residual_initial() const { return 0.0; }
+  virtual double residual_final() const { return 0.0; }
+};
+
+std::unique_ptr<Fidelity> make_fidelity(const service::ServiceOptions& options);
+
+// Copies loads into the message (rotor arrays in RotorCommand order).
+msg::BodyLoads to_message(std::uint64_t step, double time_s, const fluid::AeroLoads& loads);
+
+std::uint64_t run(const service::ServiceOptions& options, bus::Participant& participant);
+
+}  // namespace flight::fluid_service

@@ -1,0 +1,63 @@
+#pragma once
+// The paper's numbers from a flown trajectory (its section 4): time to reach the target
+// speed, peak roll, distance travelled in x, and the turning radius from a least-squares
+// circle fit of the x-z trajectory over the banked section, against r = v^2 / (g tan(bank)).
+// Pure numerics on plain samples: the monitor, the report and the tests all use it.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace analysis {
+
+struct Circle {
+  double center_x = 0.0;  // [m]
+  double center_z = 0.0;  // [m]
+  double radius = 0.0;    // [m]
+  double rms_residual = 0.0;  // [m] rms of (distance to centre - radius)
+};
+
+// Least squares: the algebraic (Kasa) fit of x^2 + z^2 + D x + E z + F = 0, refined by
+// Gauss-Newton on the geometric distances. Throws std::invalid_argument for fewer than 3
+// points or collinear points.
+Circle fit_circle(const std::vector<double>& x, const std::vector<double>& z);
+
+// r = v^2 / (g tan(bank)) [m].
+double coordinated_turn_radius(double speed_m_s, double bank_rad, double gravity_m_s2);
+
+struct TrajectorySample {
+  double time_s = 0.0;
+  double x_m = 0.0, y_m = 0.0, z_m = 0.0;   // world
+  double forward_speed_m_s = 0.0;           // horizontal, along the heading
+  double horizontal_speed_m_s = 0.0;        // |(vx, vz)|
+  double roll_rad = 0.0;
+  std::uint32_t phase = 0;                  // AutopilotStatus phase
+};
+
+struct FlightSummary {
+  double time_to_target_speed_s = -1.0;   // [s] first time within the tolerance (-1: never)
+  double peak_roll_deg = 0.0;             // [deg] largest |roll|
+  double distance_x_m = 0.0;              // [m] x travelled from start to the end of the turn (or flight)
+  double turning_radius_m = -1.0;         // [m] fitted (-1: no banked section)
+  double fit_rms_m = 0.0;                 // [m]
+  double theory_radius_m = 0.0;           // [m] at the target speed and bank
+  double theory_radius_flown_m = 0.0;     // [m] at the section's mean speed and roll
+  double section_mean_speed_m_s = 0.0;    // [m/s]
+  double section_mean_roll_deg = 0.0;     // [deg]
+  std::size_t section_samples = 0;
+  double altitude_min_m = 0.0, altitude_max_m = 0.0;  // [m] world y over the flight
+  double heading_change_deg = 0.0;        // [deg] from the velocity direction, start to end
+};
+
+struct SummaryInputs {
+  double target_speed_m_s = 0.0;
+  double speed_tolerance_m_s = 0.0;
+  double bank_rad = 0.0;
+  double gravity_m_s2 = 9.80665;
+  // The fitted section: turn-phase samples once |roll| first reached this fraction of the bank.
+  double section_roll_fraction = 0.95;
+};
+
+FlightSummary summarize(const std::vector<TrajectorySample>& samples, const SummaryInputs& inputs);
+
+}  // namespace analysis

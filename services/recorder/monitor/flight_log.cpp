@@ -1,0 +1,208 @@
+#include "flight_log.hpp"
+
+#include "flight/frames.hpp"
+#include "flight/scenario.hpp"
+#include "service/convert.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <unistd.h>
+
+namespace flight::monitor {
+namespace {
+
+void put(std::ofstream& out, double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, ",%.17g", v);
+  out << buffer;
+}
+
+void write_json_atomically(const std::string& path, const nlohmann::json& j) {
+  const std::string temp = path + ".tmp";
+  {
+    std::ofstream out(temp);
+    out << j.dump(2) << "\n";
+    if (!out) throw std::runtime_error("cannot write " + temp);
+  }
+  std::filesystem::rename(temp, path);
+}
+
+class Progress {
+ public:
+  Progress(bool enabled, std::uint64_t steps) : enabled_(enabled), steps_(steps), tty_(isatty(2)) {}
+  void update(const msg::VehicleState& s, const msg::AutopilotStatus& a) {
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_ < std::chrono::seconds(1) && !s.last) return;
+    last_ = now;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double done = steps_ ? static_cast<double>(s.step) / static_cast<double>(steps_) : 1.0;
+    const double left = done > 0.0 ? elapsed * (1.0 - done) / done : 0.0;
+    const double speed = std::hypot(s.velocity[0], s.velocity[2]) * 3.6;
+    std::fprintf(stderr,
+                 "%st = %6.2f s  step %llu/%llu  %3.0f%%  elapsed %.0f s  left ~%.0f s  |  "
+                 "%5.1f km/h  roll %5.1f deg  altitude %6.1f m  phase %u%s",
+                 tty_ ? "\r" : "", s.time, static_cast<unsigned long long>(s.step),
+                 static_cast<unsigned long long>(steps_), 100.0 * done, elapsed, left, speed,
+                 rad_to_deg(a.roll), s.position[1], a.phase, tty_ && !s.last ? "" : "\n");
+  }
+
+ private:
+  bool enabled_;
+  std::uint64_t steps_;
+  bool tty_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point last_{};
+};
+
+}  // namespace
+
+HistoryWriter::HistoryWriter(const std::string& path)
+    : path_(path), temp_path_(path + ".partial"), out_(temp_path_) {
+  if (!out_) throw std::runtime_error("cannot write " + temp_path_);
+  out_ << "step,time_s,x_m,y_m,z_m,qw,qx,qy,qz,vx_m_s,vy_m_s,vz_m_s,p_rad_s,r_rad_s,q_rad_s,"
+          "roll_deg,pitch_deg,yaw_deg,forward_speed_kmh,phase,target_altitude_m,"
+          "target_vertical_speed_m_s,target_forward_speed_kmh,target_roll_deg,target_pitch_deg,"
+          "target_yaw_deg,heading_change_deg,throttle,aileron,elevator,rudder";
+  for (int i = 0; i < 8; ++i) out_ << ",rotor" << i << "_rad_s";
+  out_ << ",fx_N,fy_N,fz_N,tx_Nm,ty_Nm,tz_Nm";
+  for (int i = 0; i < 8; ++i) out_ << ",thrust" << i << "_N";
+  out_ << "\n";
+}
+
+void HistoryWriter::write(const msg::VehicleState& s, const msg::RotorCommand& c,
+                          const msg::AutopilotStatus& a, const msg::BodyLoads& l) {
+  out_ << s.step;
+  put(out_, s.time);
+  for (double v : s.position) put(out_, v);
+  for (double v : s.orientation) put(out_, v);
+  for (double v : s.velocity) put(out_, v);
+  for (double v : s.angular_velocity) put(out_, v);
+  put(out_, rad_to_deg(a.roll));
+  put(out_, rad_to_deg(a.pitch));
+  put(out_, rad_to_deg(a.yaw));
+  put(out_, ms_to_kmh(a.forward_speed));
+  out_ << "," << a.phase;
+  put(out_, a.target_altitude);
+  put(out_, a.target_vertical_speed);
+  put(out_, ms_to_kmh(a.target_forward_speed));
+  put(out_, rad_to_deg(a.target_roll));
+  put(out_, rad_to_deg(a.target_pitch));
+  put(out_, rad_to_deg(a.target_yaw));
+  put(out_, rad_to_deg(a.heading_change));
+  put(out_, a.throttle);
+  put(out_, a.aileron);
+  put(out_, a.elevator);
+  put(out_, a.rudder);
+  for (double v : c.rotor_speed) put(out_, v);
+  for (double v : l.force) put(out_, v);
+  for (double v : l.torque) put(out_, v);
+  for (double v : l.rotor_thrust) put(out_, v);
+  out_ << "\n";
+}
+
+void HistoryWriter::close() {
+  out_.close();
+  if (!out_) throw std::runtime_error("cannot finish " + temp_path_);
+  std::filesystem::rename(temp_path_, path_);
+}
+
+analysis::TrajectorySample trajectory_sample(const msg::VehicleState& s,
+                                             const msg::AutopilotStatus& a) {
+  analysis::TrajectorySample t;
+  t.time_s = s.time;
+  t.x_m = s.position[0];
+  t.y_m = s.position[1];
+  t.z_m = s.position[2];
+  t.forward_speed_m_s = a.forward_speed;
+  t.horizontal_speed_m_s = std::hypot(s.velocity[0], s.velocity[2]);
+  t.roll_rad = a.roll;
+  t.phase = a.phase;
+  return t;
+}
+
+analysis::FlightSummary run(const MonitorOptions& o, bus::Participant& participant) {
+  const Scenario scenario = load_scenario(o.service.scenario_path);
+  std::filesystem::create_directories(o.out_dir);
+
+  bus::Reader<msg::RunInfo> info_in(participant, bus::QosProfile::latched);
+  bus::StepReader<msg::VehicleState> state_in(participant, "dynamics", o.service.timeouts);
+  bus::StepReader<msg::RotorCommand> command_in(participant, "autopilot", o.service.timeouts);
+  bus::StepReader<msg::AutopilotStatus> status_in(participant, "autopilot", o.service.timeouts);
+  bus::StepReader<msg::BodyLoads> loads_in(participant, "fluid", o.service.timeouts);
+  bus::StepReader<msg::FluidStatus> fluid_in(participant, "fluid", o.service.timeouts);
+  bus::wait_for_matches(
+      {{[&] { return state_in.matched_writers(); }, 1, "VehicleState writer (dynamics)"},
+       {[&] { return command_in.matched_writers(); }, 1, "RotorCommand writer (autopilot)"},
+       {[&] { return status_in.matched_writers(); }, 1, "AutopilotStatus writer (autopilot)"},
+       {[&] { return loads_in.matched_writers(); }, 1, "BodyLoads writer (fluid)"},
+       {[&] { return fluid_in.matched_writers(); }, 1, "FluidStatus writer (fluid)"}},
+      o.service.timeouts.match, "monitor");
+  if (!info_in.wait_for_data(o.service.timeouts.match))
+    throw bus::LockstepError("the dynamics role published no RunInfo");
+  const msg::RunInfo info = *info_in.take();
+
+  HistoryWriter history(o.out_dir + "/history.csv");
+  Progress progress(o.progress, info.step_count);
+  std::vector<analysis::TrajectorySample> trajectory;
+  const auto wall_start = std::chrono::steady_clock::now();
+  double fluid_compute_s = 0.0;
+  std::uint64_t k = 0;
+  for (;; ++k) {
+    const msg::VehicleState state = state_in.wait_for(k);
+    const msg::RotorCommand command = command_in.wait_for(k);
+    const msg::AutopilotStatus status = status_in.wait_for(k);
+    const msg::BodyLoads loads = loads_in.wait_for(k);
+    fluid_compute_s += fluid_in.wait_for(k).wall_time;
+    history.write(state, command, status, loads);
+    trajectory.push_back(trajectory_sample(state, status));
+    progress.update(state, status);
+    if (state.last) break;
+  }
+  history.close();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+  analysis::SummaryInputs inputs;
+  inputs.target_speed_m_s = scenario.plan.target_speed_m_s;
+  inputs.speed_tolerance_m_s = scenario.plan.speed_tolerance_m_s;
+  inputs.bank_rad = scenario.plan.bank_rad;
+  inputs.gravity_m_s2 = scenario.gravity_m_s2;
+  const analysis::FlightSummary s = analysis::summarize(trajectory, inputs);
+  nlohmann::json j = {
+      {"run_id", info.run_id},
+      {"scenario", info.scenario},
+      {"vehicle", info.vehicle},
+      {"fidelity", info.fidelity},
+      {"config_hash", info.config_hash},
+      {"steps", k},
+      {"time_step_s", info.time_step},
+      {"flight_time_s", static_cast<double>(k) * info.time_step},
+      {"wall_time_s", wall},
+      {"fluid_compute_s", fluid_compute_s},
+      {"time_to_target_speed_s", s.time_to_target_speed_s},
+      {"peak_roll_deg", s.peak_roll_deg},
+      {"distance_x_m", s.distance_x_m},
+      {"turning_radius_m", s.turning_radius_m},
+      {"fit_rms_m", s.fit_rms_m},
+      {"theory_radius_m", s.theory_radius_m},
+      {"theory_radius_flown_m", s.theory_radius_flown_m},
+      {"radius_vs_theory_percent",
+       s.turning_radius_m > 0 ? 100.0 * (s.turning_radius_m / s.theory_radius_m - 1.0) : 0.0},
+      {"radius_vs_flown_theory_percent",
+       s.turning_radius_m > 0 ? 100.0 * (s.turning_radius_m / s.theory_radius_flown_m - 1.0) : 0.0},
+      {"section_mean_speed_kmh", ms_to_kmh(s.section_mean_speed_m_s)},
+      {"section_mean_roll_deg", s.section_mean_roll_deg},
+      {"section_samples", s.section_samples},
+      {"altitude_min_m", s.altitude_min_m},
+      {"altitude_max_m", s.altitude_max_m},
+  };
+  write_json_atomically(o.out_dir + "/summary.json", j);
+  return s;
+}
+
+}  // namespace flight::monitor

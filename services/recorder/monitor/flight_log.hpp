@@ -1,0 +1,40 @@
+#pragma once
+// The flight monitor: an observer of the lock-step that writes the flight's time history
+// (history.csv), shows progress with an estimate of the time left, and at the end writes
+// summary.json with the paper's numbers. It never publishes, so it cannot change a flight.
+//   in: RunInfo (latched), VehicleState, RotorCommand, AutopilotStatus, BodyLoads, FluidStatus
+#include "service/service.hpp"
+
+#include "analysis/flight_summary.hpp"
+
+#include <fstream>
+#include <string>
+
+namespace flight::monitor {
+
+struct MonitorOptions {
+  service::ServiceOptions service;
+  std::string out_dir = "flights/latest";
+  bool progress = true;
+};
+
+// One row per step; wall-clock figures are kept out so that two runs compare byte for byte.
+class HistoryWriter {
+ public:
+  explicit HistoryWriter(const std::string& path);
+  void write(const msg::VehicleState& state, const msg::RotorCommand& command,
+             const msg::AutopilotStatus& status, const msg::BodyLoads& loads);
+  void close();
+
+ private:
+  std::string path_, temp_path_;
+  std::ofstream out_;
+};
+
+analysis::TrajectorySample trajectory_sample(const msg::VehicleState& state,
+                                             const msg::AutopilotStatus& status);
+
+// Runs the monitor to the flight's last step; returns the summary it wrote.
+analysis::FlightSummary run(const MonitorOptions& options, bus::Participant& participant);
+
+}  // namespace flight::monitor

@@ -1,0 +1,12 @@
+# Flight tests: the services as separate processes over real DDS, launched by deploy/flight.sh.
+# Each test has its own DDS domain id and output folder.
+set(flight_test ${CMAKE_CURRENT_SOURCE_DIR}/flight_test.sh)
+foreach(case turn_bemt_radius_matches_theory same_flight_twice_gives_identical_history
+             mixed_vendors_match_fastdds_bit_for_bit killed_fluid_stops_the_flight_naming_it
+             cyclone_only_flight_completes)
+  add_test(NAME Flight.${case} COMMAND bash ${flight_test} ${case})
+  set_tests_properties(Flight.${case} PROPERTIES
+    ENVIRONMENT "FLIGHT_BUILD_DIR=${PROJECT_BINARY_DIR}" TIMEOUT 300)
+endforeach()
+# These fly together on two cores; keep each one's wall time apart from the others'.
+set_tests_properties(Flight.turn_bemt_radius_matches_theory PROPERTIES RUN_SERIAL TRUE)

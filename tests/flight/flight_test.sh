@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# Flight tests through deploy/flight.sh (separate processes, real DDS on loopback).
+#   flight_test.sh CASE
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+fly() { "$here/deploy/flight.sh" --no-setup --quiet "$@"; }
+json() { /usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2]])" "$1" "$2"; }
+fail() { echo "FAILED: $*" >&2; exit 1; }
+
+case "$1" in
+  turn_bemt_radius_matches_theory)
+    fly --domain 120 --out "$work/turn"
+    s="$work/turn/summary.json"
+    cat "$s"
+    /usr/bin/python3 - "$s" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+def check(ok, what):
+    if not ok:
+        sys.exit("FAILED: " + what)
+check(s["steps"] == 25000, "the flight flies every step of the scenario")
+check(0 < s["time_to_target_speed_s"] < 20, "reaches 60 km/h")
+check(abs(s["peak_roll_deg"] - 30) < 3, "banks to 30 degrees")
+# For this model the turn is coordinated at the flown speed and roll: r = v^2/(g tan(roll)).
+check(abs(s["turning_radius_m"] / s["theory_radius_flown_m"] - 1) < 0.03,
+      "fitted radius within 3% of v^2/(g tan roll) at the flown speed and roll")
+check(abs(s["turning_radius_m"] / s["theory_radius_m"] - 1) < 0.10,
+      "fitted radius within 10% of the 49.0 m of the target speed and bank")
+check(s["altitude_max_m"] - s["altitude_min_m"] < 5, "holds altitude within a few metres")
+print("radius %.2f m, theory %.2f m (flown) / %.2f m (target), wall %.2f s"
+      % (s["turning_radius_m"], s["theory_radius_flown_m"], s["theory_radius_m"], s["wall_time_s"]))
+PY
+    ;;
+  same_flight_twice_gives_identical_history)
+    fly --domain 121 --end-time 4 --out "$work/a"
+    fly --domain 121 --end-time 4 --out "$work/b"
+    cmp "$work/a/history.csv" "$work/b/history.csv" || fail "two runs of one flight differ"
+    [[ $(wc -l < "$work/a/history.csv") -eq 4002 ]] || fail "history.csv has a row per step"
+    ;;
+  mixed_vendors_match_fastdds_bit_for_bit)
+    fly --domain 122 --end-time 4 --out "$work/fast"
+    fly --domain 123 --end-time 4 --dds-autopilot cyclone --out "$work/mixed"
+    cmp "$work/fast/history.csv" "$work/mixed/history.csv" || fail "autopilot on Cyclone changed the flight"
+    ;;
+  cyclone_only_flight_completes)
+    fly --domain 124 --end-time 2 --dds cyclone --out "$work/cyclone"
+    fly --domain 125 --end-time 2 --out "$work/fast"
+    cmp "$work/fast/history.csv" "$work/cyclone/history.csv" || fail "Cyclone flight differs from Fast DDS"
+    ;;
+  killed_fluid_stops_the_flight_naming_it)
+    fly --domain 126 --end-time 600 --step-timeout 5 --out "$work/kill" &
+    launcher=$!
+    fluid=""
+    for _ in $(seq 100); do
+      fluid=$(pgrep -f "$work/kill/fluid_stats.json" || true)
+      [[ -n "$fluid" && -s "$work/kill/history.csv.partial" ]] && break
+      sleep 0.1
+    done
+    [[ -n "$fluid" ]] || { kill "$launcher"; fail "the fluid service never started"; }
+    sleep 1
+    kill -9 "$fluid"
+    killed_at=$(date +%s.%N)
+    if wait "$launcher"; then fail "the flight ended cleanly although fluid was killed"; fi
+    took=$(/usr/bin/python3 -c "import sys; print(float(sys.argv[2]) - float(sys.argv[1]))" "$killed_at" "$(date +%s.%N)")
+    echo "the flight stopped ${took} s after fluid was killed"
+    grep -q "fluid role" "$work/kill/dynamics.log" || fail "dynamics did not name the fluid role: $(cat "$work/kill/dynamics.log")"
+    /usr/bin/python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) < 5 + 3 + 2 else 1)" "$took" \
+      || fail "stopping took ${took} s, more than the step timeout plus the lease"
+    ;;
+  *) fail "unknown case $1" ;;
+esac
+echo "PASSED: $1"
