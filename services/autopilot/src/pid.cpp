@@ -32,18 +32,22 @@ double Pid::update(PidState& state, double setpoint, double measurement) const {
   const double proportional = g.kp * (settings_.setpoint_weight * setpoint - measurement);
   const double derivative = -g.kd * state.filtered_derivative;
   const double integral_step = g.ki * error * dt_s_;
-  const double candidate_integral = state.integral_term + integral_step;
-  const double unsaturated = proportional + candidate_integral + derivative;
+  const double before = state.integral_term;
+  const double candidate = before + integral_step;
+  const double others = proportional + derivative;
 
-  // Conditional integration: integrate unless that pushes further into a limit.
-  const bool pushes_up = integral_step > 0.0;
-  const bool pushes_down = integral_step < 0.0;
-  const bool blocked = (pushes_up && (unsaturated > settings_.output_max || state.external_limit > 0)) ||
-                       (pushes_down && (unsaturated < settings_.output_min || state.external_limit < 0));
-  if (!blocked) state.integral_term = candidate_integral;
+  // Conditional integration: integrate, but never past the point where the output reaches
+  // the limit it is moving towards, and not at all towards a limit a later stage reported.
+  if (integral_step > 0.0) {
+    const double room = settings_.output_max - others;  // integral that just saturates
+    state.integral_term = state.external_limit > 0 ? before : std::clamp(room, before, candidate);
+  } else if (integral_step < 0.0) {
+    const double room = settings_.output_min - others;
+    state.integral_term = state.external_limit < 0 ? before : std::clamp(room, candidate, before);
+  }
   state.external_limit = 0;
 
-  const double output = proportional + state.integral_term + derivative;
+  const double output = others + state.integral_term;
   return std::clamp(output, settings_.output_min, settings_.output_max);
 }
 

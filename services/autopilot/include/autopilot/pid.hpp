@@ -1,10 +1,10 @@
 #pragma once
 // A discrete PID controller at the lock-step dt (paper eq. 7-8), with
 //  - output saturation to [output_min, output_max];
-//  - anti-windup by CONDITIONAL INTEGRATION (clamping): the integrator does not move in a
-//    step where the output is saturated and the error would drive it further into
-//    saturation, or where a later stage (the mixer) reported that it cut the output in that
-//    direction the step before;
+//  - anti-windup by CONDITIONAL INTEGRATION (clamping): the integrator moves at most until
+//    the output reaches the limit it is moving towards, never further into saturation, and
+//    not at all towards a limit that a later stage (the mixer) reported hitting the step
+//    before;
 //  - derivative ON THE MEASUREMENT (no derivative kick on set-point steps), low-pass
 //    filtered with a first-order filter of time constant derivative_filter_time_s;
 //  - a proportional set-point weight beta: P = kp * (beta * r - y). beta = 1 is the paper's
