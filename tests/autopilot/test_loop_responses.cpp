@@ -163,3 +163,30 @@ TEST(Pid, FilteredDerivativeFollowsAFirstOrderLag) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Pid, ConditionalIntegrationFillsExactlyUpToTheLimitAndLeavesItAtOnce) {
+  const Pid integrator(PidSettings{{0.0, 1.0, 0.0}, 1.0, -0.5, 0.5, 0.0}, dt_s);
+  PidState state;
+  double out = 0.0;
+  for (int k = 0; k < 2000; ++k) out = integrator.update(state, 1.0, 0.0);  // asks for 2.0
+  EXPECT_DOUBLE_EQ(out, 0.5);
+  EXPECT_DOUBLE_EQ(state.integral_term, 0.5);  // not 2.0: no windup
+  EXPECT_NEAR(integrator.update(state, -1.0, 0.0), 0.5 - dt_s, 1e-15);  // reverses at once
+}
+
+TEST(Pid, ALimitReportedByTheMixerFreezesIntegrationTowardsItOnly) {
+  const Pid integrator(PidSettings{{0.0, 1.0, 0.0}, 1.0, -10.0, 10.0, 0.0}, dt_s);
+  PidState state;
+  integrator.update(state, 1.0, 0.0);
+  const double held = state.integral_term;
+  Pid::note_applied(state, 1.0, 0.8);  // the mixer cut it from above
+  integrator.update(state, 1.0, 0.0);
+  EXPECT_DOUBLE_EQ(state.integral_term, held);
+  Pid::note_applied(state, 1.0, 0.8);
+  integrator.update(state, -1.0, 0.0);  // away from the limit: integrates
+  EXPECT_DOUBLE_EQ(state.integral_term, held - dt_s);
+}
+
+}  // namespace
