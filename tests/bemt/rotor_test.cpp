@@ -186,6 +186,26 @@ TEST(AnyRotorState, GivesFiniteConvergedContinuousLoadsThroughTheVortexRingAndWi
   }
 }
 
+TEST(AnyRotorState, StaysFiniteAndConvergedAtExtremeSpeedsAndFlows) {
+  const bemt::BemtSettings settings;
+  const bemt::BemtModel model(bemt_test::coaxial_unit_vehicle(bemt_test::test_propeller(), 0.3), rho, settings);
+  const Eigen::Vector3d flows[] = {{60.0, 0.0, 0.0}, {0.0, -80.0, 0.0}, {0.0, 80.0, 0.0}, {-30.0, 30.0, 10.0},
+                                   {5.0, -12.6, 0.0}, {0.0, 1e-9, 0.0}};
+  for (const double speed : {-100.0, 0.0, 1e-3, 50.0, 400.0}) {
+    for (const Eigen::Vector3d& velocity : flows) {
+      fluid::BodyMotion m = moving(velocity);
+      m.angular_velocity_body = Eigen::Vector3d(0.3, -2.0, 1.0);
+      const fluid::AeroLoads loads = model.compute(m, std::vector<double>{speed, speed});
+      EXPECT_TRUE(loads.force_world.allFinite() && loads.torque_body.allFinite())
+          << "speed " << speed << " velocity " << velocity.transpose();
+      for (const bemt::RotorSolution& s : model.solve_rotors(m, std::vector<double>{speed, speed})) {
+        EXPECT_LT(s.inflow_iterations, settings.max_inflow_iterations)
+            << "speed " << speed << " velocity " << velocity.transpose();
+      }
+    }
+  }
+}
+
 TEST(DescendingRotor, InducedVelocityRisesInTheVortexRingStateAndJoinsTheWindmillBranch) {
   const bemt::BemtModel model(bemt_test::single_rotor_vehicle(bemt_test::test_propeller()), rho);
   const double area = model.disk_area_m2(0);

@@ -106,45 +106,48 @@ BemtModel::BemtModel(const flight::Vehicle& vehicle, double air_density_kg_m3, B
         section.max_lift_coefficient / section.lift_slope_per_rad < 0.25 * pi)) {
     throw std::invalid_argument("bemt: section needs a positive lift slope and stall (cl_max / slope) below 45 deg");
   }
-  const int azimuths = settings_.azimuth_stations;
-  group_azimuth_stations(azimuths);
+  group_azimuth_stations(settings_.azimuth_stations);
 
-  for (std::size_t k = 0; k < vehicle.rotors.size(); ++k) {
-    const flight::Rotor& rotor = vehicle.rotors[k];
-    const flight::Propeller& propeller = vehicle.propeller_of(rotor);
-    check_propeller(propeller);
-    if (rotor.axis.norm() == 0.0) throw std::invalid_argument("rotor '" + rotor.name + "': zero axis");
-    RotorDisk disk;
-    disk.axis_body = rotor.axis.normalized();
-    disk.in_plane_reference = perpendicular_unit(disk.axis_body);
-    disk.hub_body_m = vehicle.rotor_position_body(k);
-    disk.spin = rotor.spin >= 0 ? 1 : -1;
-    disk.radius_m = propeller.radius_m;
-    disk.disk_area_m2 = pi * propeller.radius_m * propeller.radius_m;
-    disk.polar = naca_four_digit_polar(propeller.section, settings_.section);
-
-    const int stations = settings_.radial_stations;
-    const double span = propeller.radius_m - propeller.hub_radius_m;
-    const double width = span / stations;  // [m] dr
-    for (int i = 0; i < stations; ++i) {
-      const double fraction = (i + 0.5) / stations;  // from hub to tip
-      const double chord = linear(propeller.root_chord_m, propeller.tip_chord_m, fraction);
-      const double twist = linear(propeller.root_twist_deg, propeller.tip_twist_deg, fraction);
-      disk.station_radius_m.push_back(propeller.hub_radius_m + fraction * span);
-      disk.station_pitch_rad.push_back((propeller.collective_deg + twist) * pi / 180.0);
-      disk.station_load_scale.push_back(0.5 * air_density_ * chord * width * propeller.blade_count / azimuths);
-      const double r = disk.station_radius_m.back();
-      const double q = disk.station_load_scale.back();
-      const double pitch_above_zero_lift = disk.station_pitch_rad.back() - disk.polar.zero_lift_angle_rad;
-      disk.station_pitch_cos.push_back(std::cos(pitch_above_zero_lift));
-      disk.station_pitch_sin.push_back(std::sin(pitch_above_zero_lift));
-      disk.guess_pitch_r2 += q * pitch_above_zero_lift * r * r;
-      disk.guess_pitch += q * pitch_above_zero_lift;
-      disk.guess_r += q * r;
-    }
-    rotors_.push_back(std::move(disk));
-  }
+  for (std::size_t k = 0; k < vehicle_.rotors.size(); ++k) rotors_.push_back(make_disk(k));
   if (settings_.coaxial_interference) pair_coaxial_rotors();
+}
+
+// One rotor's blade discretised once: midpoint stations from hub to tip, linear chord and twist.
+BemtModel::RotorDisk BemtModel::make_disk(std::size_t rotor_index) const {
+  const int azimuths = settings_.azimuth_stations;
+  const flight::Rotor& rotor = vehicle_.rotors.at(rotor_index);
+  const flight::Propeller& propeller = vehicle_.propeller_of(rotor);
+  check_propeller(propeller);
+  if (rotor.axis.norm() == 0.0) throw std::invalid_argument("rotor '" + rotor.name + "': zero axis");
+  RotorDisk disk;
+  disk.axis_body = rotor.axis.normalized();
+  disk.in_plane_reference = perpendicular_unit(disk.axis_body);
+  disk.hub_body_m = vehicle_.rotor_position_body(rotor_index);
+  disk.spin = rotor.spin >= 0 ? 1 : -1;
+  disk.radius_m = propeller.radius_m;
+  disk.disk_area_m2 = pi * propeller.radius_m * propeller.radius_m;
+  disk.polar = naca_four_digit_polar(propeller.section, settings_.section);
+
+  const int stations = settings_.radial_stations;
+  const double span = propeller.radius_m - propeller.hub_radius_m;
+  const double width = span / stations;  // [m] dr
+  for (int i = 0; i < stations; ++i) {
+    const double fraction = (i + 0.5) / stations;  // from hub to tip
+    const double chord = linear(propeller.root_chord_m, propeller.tip_chord_m, fraction);
+    const double twist = linear(propeller.root_twist_deg, propeller.tip_twist_deg, fraction);
+    disk.station_radius_m.push_back(propeller.hub_radius_m + fraction * span);
+    disk.station_pitch_rad.push_back((propeller.collective_deg + twist) * pi / 180.0);
+    disk.station_load_scale.push_back(0.5 * air_density_ * chord * width * propeller.blade_count / azimuths);
+    const double r = disk.station_radius_m.back();
+    const double q = disk.station_load_scale.back();
+    const double pitch_above_zero_lift = disk.station_pitch_rad.back() - disk.polar.zero_lift_angle_rad;
+    disk.station_pitch_cos.push_back(std::cos(pitch_above_zero_lift));
+    disk.station_pitch_sin.push_back(std::sin(pitch_above_zero_lift));
+    disk.guess_pitch_r2 += q * pitch_above_zero_lift * r * r;
+    disk.guess_pitch += q * pitch_above_zero_lift;
+    disk.guess_r += q * r;
+  }
+  return disk;
 }
 
 // Midpoint stations psi_j = (j + 1/2) 2 pi / N. For even N, psi_j and pi - psi_j (station

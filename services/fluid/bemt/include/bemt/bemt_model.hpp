@@ -110,6 +110,7 @@ class BemtModel {
   RotorSolution solve_rotor(const RotorDisk& disk, double speed_rad_s, const HubFlow& flow,
                             double slipstream_m_s, double overlap_fraction) const;
   double first_inflow_guess(const RotorDisk& disk, double speed_rad_s, const HubFlow& flow, double axial_m_s) const;
+  RotorDisk make_disk(std::size_t rotor_index) const;
   void pair_coaxial_rotors();
   void group_azimuth_stations(int azimuths);
 
