@@ -259,6 +259,42 @@ TEST(CoaxialUnit, LowerRotorGivesLessThrustThanTheUpperInHoverAsTheClimbAnalogyP
               lower.thrust_N, 1e-6 * lower.thrust_N);
 }
 
+TEST(CoaxialUnit, EqualThrustHoverCostsTheMomentumTheoryInterferenceFactor) {
+  // Drag-free blades: shaft power is induced power. With the upper wake contracted to A/2 at
+  // 2 v_u over the lower disk, equal thrusts T give v_u = v_h, v_l (v_l + v_h) = v_h^2, so
+  // v_l = (sqrt 5 - 1)/2 v_h and P = T v_h (1 + (1 + sqrt 5)/2): kappa_int = (3 + sqrt 5)/4 of
+  // two isolated rotors (Leishman's exact slipstream analysis gives 1.2808; README.md).
+  const bemt::BemtModel unit(bemt_test::coaxial_unit_vehicle(bemt_test::test_propeller(), 0.3), rho,
+                             inviscid_settings());
+  const double upper_speed = 200.0;
+  auto solve_at = [&](double lower_speed) {
+    return unit.solve_rotors(fluid::BodyMotion{}, std::vector<double>{upper_speed, lower_speed});
+  };
+  const double target = solve_at(upper_speed)[0].thrust_N;
+  double speed_a = upper_speed, speed_b = 1.2 * upper_speed;
+  double gap_a = solve_at(speed_a)[1].thrust_N - target, gap_b = solve_at(speed_b)[1].thrust_N - target;
+  for (int i = 0; i < 30 && std::abs(gap_b) > 1e-10 * target; ++i) {  // secant on the lower speed
+    const double next = speed_b - gap_b * (speed_b - speed_a) / (gap_b - gap_a);
+    speed_a = speed_b, gap_a = gap_b;
+    speed_b = next, gap_b = solve_at(speed_b)[1].thrust_N - target;
+  }
+  const std::vector<bemt::RotorSolution> s = solve_at(speed_b);
+  ASSERT_NEAR(s[1].thrust_N, target, 1e-8 * target);
+  const double vh = std::sqrt(target / (2.0 * rho * unit.disk_area_m2(0)));
+  EXPECT_NEAR(s[1].induced_velocity_m_s / vh, (std::sqrt(5.0) - 1.0) / 2.0, 1e-6);
+  const double power = s[0].shaft_torque_Nm * upper_speed + s[1].shaft_torque_Nm * speed_b;
+  EXPECT_NEAR(power / (2.0 * target * vh), (3.0 + std::sqrt(5.0)) / 4.0, 1e-6);
+}
+
+TEST(CoaxialUnit, WithoutInterferenceTheLowerRotorActsAlone) {
+  bemt::BemtSettings settings;
+  settings.coaxial_interference = false;
+  const bemt::BemtModel unit(bemt_test::coaxial_unit_vehicle(bemt_test::test_propeller(), 0.3), rho, settings);
+  const std::vector<bemt::RotorSolution> s = unit.solve_rotors(fluid::BodyMotion{}, std::vector<double>{200.0, 200.0});
+  EXPECT_DOUBLE_EQ(s[1].thrust_N, s[0].thrust_N);
+  EXPECT_EQ(s[1].slipstream_velocity_m_s, 0.0);
+}
+
 TEST(CoaxialUnit, InterferenceFadesWithForwardSpeedAsTheUpperWakeSkewsAway) {
   const flight::Propeller p = bemt_test::test_propeller();
   const double spacing = 0.3;  // [m]
