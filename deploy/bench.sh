@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Builds the project (deploy/setup.sh) and runs every benchmark in bench/, each printing one
+# JSON line per figure on stdout (progress and notes go to stderr). Benchmarks measure; they
+# never fail on speed.
+#   deploy/bench.sh [--only NAME]   NAME: dynamics, bemt, lockstep, mesh, solver
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+only=""
+[[ "${1:-}" == "--only" ]] && only="$2"
+"$here/deploy/setup.sh" --quiet
+build="${FLIGHT_BUILD_DIR:-$here/build}"
+export FLIGHT_BUILD_DIR="$build"
+run() {  # name command...
+  local name="$1"; shift
+  [[ -z "$only" || "$only" == "$name" ]] || return 0
+  echo "bench.sh: $name" >&2
+  "$@"
+}
+run dynamics "$build/bench/dynamics/dynamics_bench"
+run bemt "$build/bench/bemt/bemt_bench"
+run lockstep "$here/bench/lockstep/lockstep_bench.sh"
+run mesh "$build/bench/cfd_mesh/cfd_mesh_bench"
+run solver "$build/bench/cfd/bench_solver"
