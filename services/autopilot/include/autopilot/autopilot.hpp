@@ -32,6 +32,7 @@
 
 #include <array>
 #include <cstdint>
+#include <type_traits>
 
 namespace autopilot {
 
@@ -84,6 +85,7 @@ struct AutopilotState {
   double heading_change_rad = 0.0;   // [rad] since the turn began
   PidState roll_rate, pitch_rate, yaw_rate, vertical_speed, forward_speed, lateral_speed;
 };
+static_assert(std::is_trivially_copyable_v<AutopilotState>, "saved and restored by plain copy");
 
 class Autopilot {
  public:
