@@ -25,6 +25,8 @@ CellStencil build_cell_stencil(const Mesh& mesh) {
   stencil.to_face.resize(entries);
   stencil.least_squares_weight.resize(entries);
 
+  stencil.owner_entry.resize(faces);
+  stencil.neighbour_entry.assign(mesh.interior_face_count, 0);
   // Faces in increasing order: each cell's entries come out sorted by face.
   std::vector<Index> fill(stencil.offset.begin(), stencil.offset.end() - 1);
   for (Index f = 0; f < faces; ++f) {
@@ -32,12 +34,14 @@ CellStencil build_cell_stencil(const Mesh& mesh) {
     const bool interior = f < mesh.interior_face_count;
     const Index neighbour = interior ? mesh.face_neighbour[f] : -1;
     Index e = fill[owner]++;
+    stencil.owner_entry[f] = e;
     stencil.face[e] = f;
     stencil.other[e] = interior ? neighbour : -1 - (f - mesh.interior_face_count);
     stencil.sign[e] = 1.0;
     stencil.to_face[e] = mesh.face_centroid[f] - mesh.cell_centroid[owner];
     if (interior) {
       e = fill[neighbour]++;
+      stencil.neighbour_entry[f] = e;
       stencil.face[e] = f;
       stencil.other[e] = owner;
       stencil.sign[e] = -1.0;
@@ -50,7 +54,10 @@ CellStencil build_cell_stencil(const Mesh& mesh) {
     Eigen::Matrix3d normal_matrix = Eigen::Matrix3d::Zero();
     auto offset_of = [&](Index e) {
       const Index other = stencil.other[e];
-      return other >= 0 ? Vec3(mesh.cell_centroid[other] - mesh.cell_centroid[c]) : stencil.to_face[e];
+      if (other >= 0) return Vec3(mesh.cell_centroid[other] - mesh.cell_centroid[c]);
+      // The ghost sits at the mirror image of the centroid in the boundary face.
+      const Vec3 n = mesh.face_area_vector[stencil.face[e]].normalized();
+      return Vec3(2.0 * stencil.to_face[e].dot(n) * n);
     };
     for (Index e = stencil.offset[c]; e < stencil.offset[c + 1]; ++e) {
       const Vec3 d = offset_of(e);
@@ -71,63 +78,92 @@ CellStencil build_cell_stencil(const Mesh& mesh) {
 
 namespace {
 
-// Gradient of one cell and the range of its neighbours' values, then the limiter.
+// Gradient of one cell and the range of its neighbours' values, then the limiter, one
+// variable at a time (few live values: no register spills; the stencil stays in L1).
+// Templated on the limiter so that its choice is made once per loop.
+template <LimiterKind kind>
 inline void limited_gradient_of_cell(Index c, const CellStencil& stencil, const Primitive* cell_w,
-                                     const Primitive* boundary_w, const GradientOptions& options,
-                                     double eps2, Gradient& out) {
-  const Primitive& wc = cell_w[c];
-  Gradient g{};
-  Primitive lowest = wc, highest = wc;
+                                     const Primitive* boundary_w, double eps2, Primitive* entry_state) {
   const Index begin = stencil.offset[c], end = stencil.offset[c + 1];
-  for (Index e = begin; e < end; ++e) {
-    const Index other = stencil.other[e];
-    const Primitive& wn = other >= 0 ? cell_w[other] : boundary_w[CellStencil::boundary_slot_of(other)];
-    const Vec3& weight = stencil.least_squares_weight[e];
-    for (int k = 0; k < variable_count; ++k) {
-      const double difference = wn[k] - wc[k];
-      g[3 * k] += weight.x() * difference;
-      g[3 * k + 1] += weight.y() * difference;
-      g[3 * k + 2] += weight.z() * difference;
-      lowest[k] = std::min(lowest[k], wn[k]);
-      highest[k] = std::max(highest[k], wn[k]);
-    }
-  }
-  if (options.limiter != LimiterKind::none) {
-    std::array<double, variable_count> phi;
-    phi.fill(1.0);
+  const Index* other = stencil.other.data();
+  const Vec3* weight = stencil.least_squares_weight.data();
+  const Vec3* to_face = stencil.to_face.data();
+  for (int k = 0; k < variable_count; ++k) {
+    const double wc = cell_w[c][k];
+    double gx = 0.0, gy = 0.0, gz = 0.0, lowest = wc, highest = wc;
     for (Index e = begin; e < end; ++e) {
-      const Vec3& r = stencil.to_face[e];
-      for (int k = 0; k < variable_count; ++k) {
-        const double increment = g[3 * k] * r.x() + g[3 * k + 1] * r.y() + g[3 * k + 2] * r.z();
-        if (increment == 0.0) continue;
-        const double allowed = increment > 0.0 ? highest[k] - wc[k] : lowest[k] - wc[k];
-        phi[k] = std::min(phi[k], limiter_factor(options.limiter, allowed, increment, eps2));
+      const Index o = other[e];
+      const double wn = o >= 0 ? cell_w[o][k] : boundary_w[CellStencil::boundary_slot_of(o)][k];
+      const double difference = wn - wc;
+      gx += weight[e].x() * difference;
+      gy += weight[e].y() * difference;
+      gz += weight[e].z() * difference;
+      lowest = std::min(lowest, wn);
+      highest = std::max(highest, wn);
+    }
+    double phi = 1.0;
+    if constexpr (kind != LimiterKind::none) {
+      // Barth-Jespersen and van_albada_smooth: psi is non-decreasing in y = allowed / increment,
+      // so min_f psi(y_f) = psi(min_f y_f); the smallest ratio is found by cross-multiplying
+      // (allowed and increment share their sign), which leaves one division per variable.
+      // Venkatakrishnan's psi also depends on eps and is evaluated per face.
+      double best_allowed = 1.0, best_increment = 0.0;  // y = +infinity: no limiting yet
+      for (Index e = begin; e < end; ++e) {
+        const double increment = gx * to_face[e].x() + gy * to_face[e].y() + gz * to_face[e].z();
+        const double allowed = (increment > 0.0 ? highest : lowest) - wc;
+        if constexpr (kind == LimiterKind::venkatakrishnan) {
+          if (increment != 0.0) phi = std::min(phi, limiter_factor(kind, allowed, increment, eps2));
+        } else {
+          // Selects, not branches: which face limits is data-dependent.
+          const bool smaller =
+              increment != 0.0 && std::abs(allowed * best_increment) <= std::abs(best_allowed * increment);
+          best_allowed = smaller ? allowed : best_allowed;
+          best_increment = smaller ? increment : best_increment;
+        }
       }
+      if constexpr (kind != LimiterKind::venkatakrishnan)
+        if (best_increment != 0.0) phi = limiter_factor(kind, best_allowed, best_increment, 0.0);
     }
-    for (int k = 0; k < variable_count; ++k) {
-      g[3 * k] *= phi[k];
-      g[3 * k + 1] *= phi[k];
-      g[3 * k + 2] *= phi[k];
-    }
+    // MUSCL: the cell value plus the limited gradient to each face centroid.
+    gx *= phi;
+    gy *= phi;
+    gz *= phi;
+    for (Index e = begin; e < end; ++e)
+      entry_state[e][k] = wc + gx * to_face[e].x() + gy * to_face[e].y() + gz * to_face[e].z();
   }
-  out = g;
+}
+
+template <LimiterKind kind>
+void reconstruct(const Mesh& mesh, const CellStencil& stencil, const Primitive* w, const Primitive* wb,
+                 double venkatakrishnan_k, Primitive* entry_state) {
+  const Index cells = mesh.cell_count();
+  const double k3 = venkatakrishnan_k * venkatakrishnan_k * venkatakrishnan_k;
+#pragma omp parallel for schedule(static)
+  for (Index c = 0; c < cells; ++c) {
+    // eps^2 = (K h)^3 with h the cube root of the volume.
+    const double eps2 = kind == LimiterKind::venkatakrishnan ? k3 * mesh.cell_volume[c] : 0.0;
+    limited_gradient_of_cell<kind>(c, stencil, w, wb, eps2, entry_state);
+  }
 }
 
 }  // namespace
 
-void compute_limited_gradients(const Mesh& mesh, const CellStencil& stencil, std::span<const Primitive> cell_w,
-                               std::span<const Primitive> boundary_w, const GradientOptions& options,
-                               std::span<Gradient> gradient) {
-  const Index cells = mesh.cell_count();
-  const double k3 = options.venkatakrishnan_k * options.venkatakrishnan_k * options.venkatakrishnan_k;
-  const bool venkatakrishnan = options.limiter == LimiterKind::venkatakrishnan;
+void reconstruct_face_states(const Mesh& mesh, const CellStencil& stencil, std::span<const Primitive> cell_w,
+                             std::span<const Primitive> boundary_w, const GradientOptions& options,
+                             std::span<Primitive> entry_state) {
   const Primitive* w = cell_w.data();
   const Primitive* wb = boundary_w.data();
-#pragma omp parallel for schedule(static)
-  for (Index c = 0; c < cells; ++c) {
-    // (K h)^3 with h the cube root of the volume.
-    const double eps2 = venkatakrishnan ? k3 * mesh.cell_volume[c] : 0.0;
-    limited_gradient_of_cell(c, stencil, w, wb, options, eps2, gradient[c]);
+  const double k = options.venkatakrishnan_k;
+  Primitive* out = entry_state.data();
+  switch (options.limiter) {
+    case LimiterKind::none:
+      return reconstruct<LimiterKind::none>(mesh, stencil, w, wb, k, out);
+    case LimiterKind::barth_jespersen:
+      return reconstruct<LimiterKind::barth_jespersen>(mesh, stencil, w, wb, k, out);
+    case LimiterKind::van_albada_smooth:
+      return reconstruct<LimiterKind::van_albada_smooth>(mesh, stencil, w, wb, k, out);
+    case LimiterKind::venkatakrishnan:
+      return reconstruct<LimiterKind::venkatakrishnan>(mesh, stencil, w, wb, k, out);
   }
 }
 

@@ -1,5 +1,7 @@
 #include "cfd/solver.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -43,7 +45,7 @@ Solver::Solver(const Mesh& mesh, const SolverConfig& config)
   }
   w_.assign(cells, fluid_at_rest());
   boundary_w_.assign(faces - mesh.interior_face_count, fluid_at_rest());
-  gradient_.assign(cells, Gradient{});
+  entry_state_.assign(stencil_.face.size(), fluid_at_rest());
   face_flux_.assign(faces, Conserved{});
   face_wave_area_.assign(faces, 0.0);
   dtau_.assign(cells, 0.0);
@@ -68,10 +70,10 @@ void Solver::evaluate_fluxes() {
   const BoundaryInputs inputs{free_stream_, grid_speed_normal_};
   compute_boundary_values(mesh_, geometry_, w_, inputs, boundary_w_);
   if (config_.second_order)
-    compute_limited_gradients(mesh_, stencil_, w_, boundary_w_, {config_.limiter, config_.venkatakrishnan_k},
-                              gradient_);
-  compute_face_fluxes(mesh_, geometry_, w_, gradient_, inputs, {config_.second_order, config_.entropy_fix},
-                      face_flux_, face_wave_area_);
+    reconstruct_face_states(mesh_, stencil_, w_, boundary_w_, {config_.limiter, config_.venkatakrishnan_k},
+                            entry_state_);
+  compute_face_fluxes(mesh_, stencil_, geometry_, w_, entry_state_, inputs,
+                      {config_.second_order, config_.entropy_fix}, face_flux_, face_wave_area_);
 }
 
 void Solver::choose_global_pseudo_time_step() {
@@ -205,10 +207,10 @@ PatchLoads Solver::patch_loads(std::size_t patch_index, const Vec3& moment_point
 std::size_t Solver::bytes_allocated() const {
   return bytes_of(stencil_.offset) + bytes_of(stencil_.face) + bytes_of(stencil_.other) + bytes_of(stencil_.sign) +
          bytes_of(stencil_.least_squares_weight) + bytes_of(stencil_.to_face) + bytes_of(geometry_.unit_normal) +
-         bytes_of(geometry_.area) + bytes_of(geometry_.owner_to_face) + bytes_of(geometry_.neighbour_to_face) +
+         bytes_of(geometry_.area) + bytes_of(stencil_.owner_entry) + bytes_of(stencil_.neighbour_entry) +
          bytes_of(geometry_.boundary_kind) + bytes_of(grid_speed_normal_) + bytes_of(inverse_volume_) +
          bytes_of(q_) + bytes_of(q_stage0_) + bytes_of(q_n_) + bytes_of(q_nm1_) + bytes_of(w_) +
-         bytes_of(boundary_w_) + bytes_of(gradient_) + bytes_of(face_flux_) + bytes_of(face_wave_area_) +
+         bytes_of(boundary_w_) + bytes_of(entry_state_) + bytes_of(face_flux_) + bytes_of(face_wave_area_) +
          bytes_of(dtau_) + bytes_of(block_sum_);
 }
 

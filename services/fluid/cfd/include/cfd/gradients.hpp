@@ -9,9 +9,11 @@
 // which behaves on stretched cells. The 3x3 normal matrices are inverted once: a cell's
 // gradient is then sum_f weight_f (w_f - w_c), three multiply-adds per neighbour and variable.
 //
-// Boundary faces take part with the face centroid as the point and the mean of the cell and
-// its ghost state (boundary.hpp) as the value, so cells with several boundary faces (box
-// corners) still have a full-rank fit and see the wall (zero normal velocity on the face).
+// Boundary faces take part through their ghost state (boundary.hpp, from the cell's value)
+// placed at the mirror image of the cell centroid in the face, so cells with several boundary
+// faces (box corners) still have a full-rank fit, and a field that is symmetric about a wall
+// (density, pressure, tangential velocity at a slip wall) gets no spurious gradient from it:
+// the mirror point differs from the centroid only along the wall normal.
 
 #include "cfd/limiter.hpp"
 #include "cfd/mesh.hpp"
@@ -32,24 +34,26 @@ struct CellStencil {
   std::vector<double> sign;   // +1 where the cell owns the face (its flux leaves), -1 otherwise
   std::vector<Vec3> least_squares_weight;
   std::vector<Vec3> to_face;  // face centroid - cell centroid [L]
+  std::vector<Index> owner_entry;      // per face: its entry in the owner's list
+  std::vector<Index> neighbour_entry;  // per interior face: its entry in the neighbour's list
 
   static Index boundary_slot_of(Index other) { return -1 - other; }
 };
 
 CellStencil build_cell_stencil(const Mesh& mesh);
 
-// d w_k / d x_j stored at [3 k + j].
-using Gradient = std::array<double, 3 * variable_count>;
-
 struct GradientOptions {
   LimiterKind limiter = LimiterKind::van_albada_smooth;
   double venkatakrishnan_k = 5.0;  // K of eps^2 = (K h)^3
 };
 
-// Limited gradients of every cell (parallel over cells). cell_w is indexed by cell,
-// boundary_w by boundary slot (face - interior_face_count).
-void compute_limited_gradients(const Mesh& mesh, const CellStencil& stencil, std::span<const Primitive> cell_w,
-                               std::span<const Primitive> boundary_w, const GradientOptions& options,
-                               std::span<Gradient> gradient);
+// MUSCL reconstruction: for every cell (in parallel) its limited gradient, and from it the
+// primitive state at each of its face centroids, w_c + phi grad w . (x_f - x_c), stored per
+// stencil entry. The gradients themselves are not kept: the face loop needs only these
+// states, which are fewer bytes to stream than two gradients and two offsets per face.
+// cell_w is indexed by cell, boundary_w (ghost states) by boundary slot.
+void reconstruct_face_states(const Mesh& mesh, const CellStencil& stencil, std::span<const Primitive> cell_w,
+                             std::span<const Primitive> boundary_w, const GradientOptions& options,
+                             std::span<Primitive> entry_state);
 
 }  // namespace cfd

@@ -18,8 +18,6 @@ namespace cfd {
 struct FaceGeometry {
   std::vector<Vec3> unit_normal;        // owner -> neighbour (outward on the boundary)
   std::vector<double> area;             // [L^2]
-  std::vector<Vec3> owner_to_face;      // face centroid - owner centroid [L]
-  std::vector<Vec3> neighbour_to_face;  // face centroid - neighbour centroid [L], interior faces
   std::vector<BoundaryKind> boundary_kind;  // per boundary slot (face - interior_face_count)
 };
 
@@ -36,14 +34,16 @@ struct BoundaryInputs {
   std::span<const double> grid_speed_normal;  // x_dot.n per face [c]; zeros for a fixed mesh
 };
 
-// Values on the boundary faces used by the gradients: the mean of the cell and its ghost.
+// Ghost states of the boundary faces from the (unreconstructed) cell values, for the gradients.
 void compute_boundary_values(const Mesh& mesh, const FaceGeometry& geometry, std::span<const Primitive> cell_w,
                              const BoundaryInputs& inputs, std::span<Primitive> boundary_w);
 
 // Flux through every face (times its area, owner -> neighbour) and area * max wave speed,
-// for the local pseudo time step.
-void compute_face_fluxes(const Mesh& mesh, const FaceGeometry& geometry, std::span<const Primitive> cell_w,
-                         std::span<const Gradient> gradient, const BoundaryInputs& inputs,
+// for the local pseudo time step. entry_state: the reconstructed states of
+// reconstruct_face_states (gradients.hpp), used when options.second_order.
+void compute_face_fluxes(const Mesh& mesh, const CellStencil& stencil, const FaceGeometry& geometry,
+                         std::span<const Primitive> cell_w, std::span<const Primitive> entry_state,
+                         const BoundaryInputs& inputs,
                          const ResidualOptions& options, std::span<Conserved> face_flux,
                          std::span<double> face_wave_area);
 

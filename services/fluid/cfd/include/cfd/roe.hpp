@@ -39,7 +39,8 @@ inline double harten_entropy_fix(double lambda_abs, double delta) {
   return lambda_abs < delta ? 0.5 * (lambda_abs * lambda_abs + delta * delta) / delta : lambda_abs;
 }
 
-inline RiemannFlux roe_flux(const Primitive& wl, const Primitive& wr, const Eigen::Vector3d& n_unit,
+// Always inlined into the face loop: a call would pass both states through memory.
+[[gnu::always_inline]] inline RiemannFlux roe_flux(const Primitive& wl, const Primitive& wr, const Eigen::Vector3d& n_unit,
                             double area, double grid_speed_normal,
                             double entropy_fix = default_entropy_fix) {
   constexpr double g = heat_capacity_ratio;

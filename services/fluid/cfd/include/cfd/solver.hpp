@@ -10,7 +10,7 @@
 //
 // One pseudo-time stage is four passes, each parallel (OpenMP, static schedule) and each
 // writing only its own entries, so results are bit-for-bit the same for any thread count:
-//   1. boundary values (boundary faces)       2. limited gradients (cells)
+//   1. boundary ghosts (boundary faces)       2. limited gradients, MUSCL face states (cells)
 //   3. face fluxes (faces)                    4. gather fluxes per cell in the fixed stencil
 //                                                order, stage update, primitives, norms
 // Sums over cells (residual norms) are taken in fixed blocks of cells, then over the blocks in
@@ -114,7 +114,7 @@ class Solver {
 
   std::vector<Conserved> q_, q_stage0_, q_n_, q_nm1_;
   std::vector<Primitive> w_, boundary_w_;
-  std::vector<Gradient> gradient_;
+  std::vector<Primitive> entry_state_;  // MUSCL states per stencil entry
   std::vector<Conserved> face_flux_;
   std::vector<double> face_wave_area_;
   std::vector<double> dtau_;

@@ -1,0 +1,160 @@
+// Unit tests of the pieces that need no mesh: the Roe flux, the boundary ghost states, the
+// limiter functions.
+#include "cfd/boundary.hpp"
+#include "cfd/limiter.hpp"
+#include "cfd/mesh.hpp"
+#include "cfd/physics.hpp"
+#include "cfd/roe.hpp"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace cfd {
+namespace {
+
+const Vec3 oblique_normal = Vec3(0.3, -0.5, 0.8).normalized();
+
+void expect_near_state(const Conserved& a, const Conserved& b, double tolerance) {
+  for (int k = 0; k < variable_count; ++k) EXPECT_NEAR(a[k], b[k], tolerance) << "component " << k;
+}
+
+Conserved scaled(const Conserved& q, double factor) {
+  Conserved r;
+  for (int k = 0; k < variable_count; ++k) r[k] = q[k] * factor;
+  return r;
+}
+
+TEST(Physics, ConservedAndPrimitiveVariablesRoundTrip) {
+  const Primitive w{1.3, 0.2, -0.4, 0.7, 0.9};
+  const Primitive back = to_primitive(to_conserved(w));
+  for (int k = 0; k < variable_count; ++k) EXPECT_NEAR(back[k], w[k], 1e-15);
+  EXPECT_DOUBLE_EQ(sound_speed(fluid_at_rest()), 1.0);  // the paper's nondimensionalisation
+}
+
+TEST(RoeFlux, EqualStatesGiveThePhysicalFluxOfAMovingFace) {
+  const Primitive w{1.2, 0.3, -0.2, 0.5, 0.8};
+  const double area = 0.7, grid_speed = 0.25;
+  const RiemannFlux result = roe_flux(w, w, oblique_normal, area, grid_speed);
+  // F(q).n - (x_dot.n) q, written out independently of normal_flux.
+  const Conserved q = to_conserved(w);
+  const double un = w[1] * oblique_normal.x() + w[2] * oblique_normal.y() + w[3] * oblique_normal.z();
+  Conserved expected;
+  expected[0] = q[0] * (un - grid_speed);
+  for (int j = 0; j < 3; ++j) expected[1 + j] = q[1 + j] * (un - grid_speed) + w[4] * oblique_normal[j];
+  expected[4] = q[4] * (un - grid_speed) + w[4] * un;
+  expect_near_state(result.flux, scaled(expected, area), 1e-14);
+  EXPECT_NEAR(result.max_wave_speed, std::abs(un - grid_speed) + sound_speed(w), 1e-14);
+}
+
+TEST(RoeFlux, SupersonicFlowIsFullyUpwind) {
+  // All waves run from left to right: the Roe flux is the left flux, the dissipation exactly
+  // cancels half the jump. (A central flux would give the mean of the two.)
+  const Primitive left{1.0, 2.5, 0.1, 0.0, 1.0 / heat_capacity_ratio};
+  const Primitive right{0.8, 2.3, -0.1, 0.2, 0.6};
+  const Vec3 n(1.0, 0.0, 0.0);
+  const RiemannFlux result = roe_flux(left, right, n, 1.0, 0.0);
+  expect_near_state(result.flux, normal_flux(left, n, 0.0), 1e-13);
+}
+
+TEST(RoeFlux, StationaryContactCarriesOnlyPressure) {
+  // A contact at rest (density jump, equal pressure, zero normal velocity) is an exact steady
+  // solution; Roe's scheme resolves it exactly: no mass or energy crosses.
+  const Primitive left{1.0, 0.0, 0.3, 0.0, 0.7};
+  const Primitive right{0.2, 0.0, 0.3, 0.0, 0.7};
+  const Vec3 n(1.0, 0.0, 0.0);
+  const RiemannFlux result = roe_flux(left, right, n, 1.0, 0.0);
+  expect_near_state(result.flux, Conserved{0.0, 0.7, 0.0, 0.0, 0.0}, 1e-14);
+}
+
+TEST(RoeFlux, GridSpeedActsAsAGalileanChangeOfFrame) {
+  // In the frame moving with the face (velocity s n) the same states have velocity u - s n;
+  // the mass flux is the same, the momentum flux differs by s n times the mass flux.
+  const Primitive left{1.1, 0.4, 0.2, -0.3, 0.75};
+  const Primitive right{0.9, 0.1, -0.1, 0.2, 0.6};
+  const double s = 0.35;
+  const RiemannFlux moving = roe_flux(left, right, oblique_normal, 1.0, s);
+  Primitive left_shifted = left, right_shifted = right;
+  for (int j = 0; j < 3; ++j) {
+    left_shifted[1 + j] -= s * oblique_normal[j];
+    right_shifted[1 + j] -= s * oblique_normal[j];
+  }
+  const RiemannFlux fixed = roe_flux(left_shifted, right_shifted, oblique_normal, 1.0, 0.0);
+  EXPECT_NEAR(moving.flux[0], fixed.flux[0], 1e-14);
+  for (int j = 0; j < 3; ++j)
+    EXPECT_NEAR(moving.flux[1 + j], fixed.flux[1 + j] + s * oblique_normal[j] * fixed.flux[0], 1e-14);
+  EXPECT_NEAR(moving.max_wave_speed, fixed.max_wave_speed, 1e-14);
+}
+
+TEST(RoeFlux, HartenEntropyFixIsContinuousAndBoundedBelow) {
+  const double delta = 0.1;
+  EXPECT_DOUBLE_EQ(harten_entropy_fix(0.0, delta), 0.5 * delta);
+  EXPECT_NEAR(harten_entropy_fix(delta * (1 - 1e-12), delta), delta, 1e-12);
+  EXPECT_DOUBLE_EQ(harten_entropy_fix(0.3, delta), 0.3);
+}
+
+TEST(SlipWall, MovingWallFluxCarriesNoMassAndOnlyNormalMomentum) {
+  const Primitive interior{1.1, 0.3, -0.2, 0.4, 0.8};
+  const double wall_speed = 0.15;
+  const Primitive ghost = slip_wall_ghost(interior, oblique_normal, wall_speed);
+  const RiemannFlux result = roe_flux(interior, ghost, oblique_normal, 2.0, wall_speed);
+  EXPECT_NEAR(result.flux[0], 0.0, 1e-15);
+  const Vec3 momentum(result.flux[1], result.flux[2], result.flux[3]);
+  EXPECT_NEAR(momentum.cross(oblique_normal).norm(), 0.0, 1e-14);
+  // The wall does work p_w A (x_dot.n) on the fluid.
+  const double wall_pressure = momentum.dot(oblique_normal) / 2.0;
+  EXPECT_NEAR(result.flux[4], wall_pressure * 2.0 * wall_speed, 1e-14);
+  // Linearised Riemann wall pressure: p + rho c (u_n - x_dot.n) to first order.
+  const double relative_un = normal_velocity(interior, oblique_normal) - wall_speed;
+  EXPECT_NEAR(wall_pressure, interior[4] + interior[0] * sound_speed(interior) * relative_un,
+              0.5 * interior[0] * relative_un * relative_un * 4.0);
+}
+
+TEST(FarField, FreeStreamInteriorGivesTheFreeStream) {
+  const Primitive far = free_stream(0.5, Vec3(1.0, 0.2, 0.0).normalized());
+  const Primitive ghost = far_field_ghost(far, far, oblique_normal, 0.0);
+  for (int k = 0; k < variable_count; ++k) EXPECT_NEAR(ghost[k], far[k], 1e-15);
+}
+
+TEST(FarField, SubsonicFacesKeepTheOutgoingInvariantAndUpstreamEntropy) {
+  constexpr double g = heat_capacity_ratio;
+  const Primitive far = free_stream(0.3, Vec3(1.0, 0.0, 0.0));
+  const Primitive interior{1.05, 0.25, 0.05, 0.0, 0.75};
+  for (const double sign : {1.0, -1.0}) {  // outflow face, then inflow face
+    const Vec3 n(sign, 0.0, 0.0);
+    const Primitive ghost = far_field_ghost(interior, far, n, 0.0);
+    const double r_plus = normal_velocity(interior, n) + 2.0 * sound_speed(interior) / (g - 1.0);
+    const double r_minus = normal_velocity(far, n) - 2.0 * sound_speed(far) / (g - 1.0);
+    EXPECT_NEAR(normal_velocity(ghost, n) + 2.0 * sound_speed(ghost) / (g - 1.0), r_plus, 1e-13);
+    EXPECT_NEAR(normal_velocity(ghost, n) - 2.0 * sound_speed(ghost) / (g - 1.0), r_minus, 1e-13);
+    const Primitive& upstream = sign > 0 ? interior : far;
+    EXPECT_NEAR(ghost[4] / std::pow(ghost[0], g), upstream[4] / std::pow(upstream[0], g), 1e-13);
+    EXPECT_NEAR(ghost[2], upstream[2], 1e-15);  // tangential velocity from upstream
+  }
+}
+
+TEST(Limiter, FactorsKeepFaceValuesWithinTheNeighbourRange) {
+  // Barth-Jespersen's condition: psi(y) <= min(1, y) for y = allowed / increment >= 0.
+  for (const LimiterKind kind : {LimiterKind::barth_jespersen, LimiterKind::van_albada_smooth}) {
+    for (double y = 0.0; y <= 10.0; y += 0.01) {
+      const double factor = limiter_factor(kind, y, 1.0, 0.0);
+      EXPECT_GE(factor, 0.0);
+      EXPECT_LE(factor, std::min(1.0, y) + 1e-15) << "y = " << y;
+      EXPECT_NEAR(limiter_factor(kind, -y, -1.0, 0.0), factor, 1e-15);  // symmetric in sign
+    }
+  }
+  EXPECT_DOUBLE_EQ(limiter_factor(LimiterKind::van_albada_smooth, 1.0, 1.0, 0.0), 0.75);
+  EXPECT_GT(limiter_factor(LimiterKind::van_albada_smooth, 100.0, 1.0, 0.0), 0.98);  // tends to 1
+}
+
+TEST(Limiter, VenkatakrishnanThresholdSwitchesLimitingOffForSmallVariations) {
+  // Variations far below eps = sqrt(eps2) are not limited, large ones are as without eps.
+  EXPECT_GT(limiter_factor(LimiterKind::venkatakrishnan, 0.0, 1e-4, 1e-4), 0.99);
+  EXPECT_NEAR(limiter_factor(LimiterKind::venkatakrishnan, 0.5, 1.0, 1e-12),
+              limiter_factor(LimiterKind::van_albada_smooth, 0.5, 1.0, 0.0), 1e-9);
+  EXPECT_DOUBLE_EQ(limiter_factor(LimiterKind::none, 0.0, 1.0, 0.0), 1.0);
+}
+
+}  // namespace
+}  // namespace cfd
