@@ -3,12 +3,11 @@
 // Prints one JSON line; never fails on speed.
 
 #include <bemt/bemt_model.hpp>
-#include <flight/frames.hpp>
-#include <flight/vehicle.hpp>
-
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <flight/frames.hpp>
+#include <flight/vehicle.hpp>
 #include <vector>
 
 namespace {
@@ -42,10 +41,12 @@ int main() {
     checksum += model.compute(motion, speeds).force_world.y();
   }
   const double cpu_us = process_cpu_us() - cpu_start;
-  const std::chrono::duration<double, std::micro> elapsed = std::chrono::steady_clock::now() - start;
-  std::printf("{\"bench\":\"bemt_loads\",\"us_per_evaluation\":%.2f,\"wall_us_per_evaluation\":%.2f,"
-              "\"rotors\":%zu,\"hover_speed_rad_s\":%.2f,\"mean_lift_N\":%.1f}\n",
-              cpu_us / evaluations, elapsed.count() / evaluations, model.rotor_count(), trim.speed_rad_s,
-              checksum / evaluations);
+  const std::chrono::duration<double, std::micro> elapsed =
+      std::chrono::steady_clock::now() - start;
+  std::printf(
+      "{\"bench\":\"bemt_loads\",\"us_per_evaluation\":%.2f,\"wall_us_per_evaluation\":%.2f,"
+      "\"rotors\":%zu,\"hover_speed_rad_s\":%.2f,\"mean_lift_N\":%.1f}\n",
+      cpu_us / evaluations, elapsed.count() / evaluations, model.rotor_count(), trim.speed_rad_s,
+      checksum / evaluations);
   return 0;
 }

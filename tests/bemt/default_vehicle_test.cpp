@@ -1,11 +1,10 @@
 // The default vehicle file's propeller meets its design point (DESIGN.md section 4).
 
-#include <bemt/bemt_model.hpp>
+#include <gtest/gtest.h>
 
+#include <bemt/bemt_model.hpp>
 #include <flight/frames.hpp>
 #include <flight/vehicle.hpp>
-
-#include <gtest/gtest.h>
 
 namespace {
 

@@ -1,15 +1,14 @@
 // One rotor and one coaxial unit against momentum theory and blade-element closed forms.
 
-#include "test_vehicles.hpp"
+#include <gtest/gtest.h>
 
 #include <bemt/bemt_model.hpp>
 #include <bemt/inflow.hpp>
-
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <numbers>
 #include <vector>
+
+#include "test_vehicles.hpp"
 
 namespace {
 
@@ -22,7 +21,8 @@ fluid::BodyMotion moving(const Eigen::Vector3d& velocity_world) {
   return m;
 }
 
-bemt::RotorSolution solve_single(const bemt::BemtModel& model, const fluid::BodyMotion& motion, double speed) {
+bemt::RotorSolution solve_single(const bemt::BemtModel& model, const fluid::BodyMotion& motion,
+                                 double speed) {
   const std::vector<double> speeds{speed};
   return model.solve_rotors(motion, speeds).front();
 }
@@ -54,7 +54,8 @@ TEST(HoveringRotor, InducedVelocityAndPowerAreThoseOfIdealMomentumTheory) {
   // Momentum theory: v_i = sqrt(T / (2 rho A)) and, without profile drag, P = Q Omega = T v_i.
   EXPECT_NEAR(hover.induced_velocity_m_s, std::sqrt(hover.thrust_N / (2.0 * rho * area)),
               1e-7 * hover.induced_velocity_m_s);
-  EXPECT_NEAR(hover.shaft_torque_Nm * speed, hover.thrust_N * hover.induced_velocity_m_s, 1e-9 * hover.thrust_N);
+  EXPECT_NEAR(hover.shaft_torque_Nm * speed, hover.thrust_N * hover.induced_velocity_m_s,
+              1e-9 * hover.thrust_N);
 
   // Small-angle blade-element momentum theory in closed form (Leishman, Principles of
   // Helicopter Aerodynamics, ch. 3): C_T = sigma a / 2 (int theta x^2 dx - lambda (1 - x_h^2) / 2)
@@ -66,7 +67,7 @@ TEST(HoveringRotor, InducedVelocityAndPowerAreThoseOfIdealMomentumTheory) {
   const double k = (theta_t - theta_h) / (1.0 - xh);
   const double pitch_moment = theta_h * (1.0 - xh * xh * xh) / 3.0 +
                               k * ((1.0 - std::pow(xh, 4)) / 4.0 - xh * (1.0 - xh * xh * xh) / 3.0);
-  const double alpha = 0.5 * solidity * a * pitch_moment;         // C_T = alpha - beta lambda
+  const double alpha = 0.5 * solidity * a * pitch_moment;  // C_T = alpha - beta lambda
   const double beta = 0.5 * solidity * a * 0.5 * (1.0 - xh * xh);
   const double lambda = (-beta + std::sqrt(beta * beta + 8.0 * alpha)) / 4.0;
   const double tip_speed = speed * p.radius_m;
@@ -82,8 +83,10 @@ TEST(HoveringRotor, ThrustAndTorqueScaleWithTheSquareOfRotorSpeed) {
     const double ratio = speed / 150.0;
     const bemt::RotorSolution scaled = solve_single(model, fluid::BodyMotion{}, speed);
     EXPECT_NEAR(scaled.thrust_N / (reference.thrust_N * ratio * ratio), 1.0, 1e-9) << speed;
-    EXPECT_NEAR(scaled.shaft_torque_Nm / (reference.shaft_torque_Nm * ratio * ratio), 1.0, 1e-9) << speed;
-    EXPECT_NEAR(scaled.induced_velocity_m_s / (reference.induced_velocity_m_s * ratio), 1.0, 1e-9) << speed;
+    EXPECT_NEAR(scaled.shaft_torque_Nm / (reference.shaft_torque_Nm * ratio * ratio), 1.0, 1e-9)
+        << speed;
+    EXPECT_NEAR(scaled.induced_velocity_m_s / (reference.induced_velocity_m_s * ratio), 1.0, 1e-9)
+        << speed;
   }
 }
 
@@ -96,8 +99,8 @@ TEST(ClimbingRotor, LosesThrustWithClimbRateAndObeysClimbMomentumTheory) {
     EXPECT_LT(s.thrust_N, previous_thrust) << climb;
     EXPECT_NEAR(s.axial_velocity_m_s, climb, 1e-12);
     // T = 2 rho A v_i (V_c + v_i).
-    EXPECT_NEAR(2.0 * rho * area * s.induced_velocity_m_s * (climb + s.induced_velocity_m_s), s.thrust_N,
-                1e-6 * s.thrust_N)
+    EXPECT_NEAR(2.0 * rho * area * s.induced_velocity_m_s * (climb + s.induced_velocity_m_s),
+                s.thrust_N, 1e-6 * s.thrust_N)
         << climb;
     previous_thrust = s.thrust_N;
   }
@@ -112,8 +115,9 @@ TEST(EdgewiseRotor, InducedVelocityFallsTowardsGlauertsHighSpeedLimit) {
     const bemt::RotorSolution s = solve_single(model, moving({speed, 0.0, 0.0}), 200.0);
     EXPECT_LT(s.induced_velocity_m_s, hover_induced);
     // Glauert: T = 2 rho A v_i sqrt(V^2 + v_i^2); at high speed v_i -> T / (2 rho A V).
-    EXPECT_NEAR(2.0 * rho * area * s.induced_velocity_m_s * std::hypot(speed, s.induced_velocity_m_s), s.thrust_N,
-                1e-6 * s.thrust_N);
+    EXPECT_NEAR(
+        2.0 * rho * area * s.induced_velocity_m_s * std::hypot(speed, s.induced_velocity_m_s),
+        s.thrust_N, 1e-6 * s.thrust_N);
     const double high_speed_limit = s.thrust_N / (2.0 * rho * area * speed);
     const double gap = 1.0 - s.induced_velocity_m_s / high_speed_limit;
     EXPECT_GT(gap, 0.0);
@@ -127,7 +131,8 @@ TEST(EdgewiseRotor, InducedVelocityFallsTowardsGlauertsHighSpeedLimit) {
 std::vector<double> rotor_loads_at(const bemt::BemtModel& model, double edgewise, double vertical,
                                    const std::vector<double>& speeds) {
   std::vector<double> loads;
-  for (const bemt::RotorSolution& s : model.solve_rotors(moving({edgewise, vertical, 0.0}), speeds)) {
+  for (const bemt::RotorSolution& s :
+       model.solve_rotors(moving({edgewise, vertical, 0.0}), speeds)) {
     loads.push_back(s.thrust_N);
     loads.push_back(s.shaft_torque_Nm);
   }
@@ -137,8 +142,9 @@ std::vector<double> rotor_loads_at(const bemt::BemtModel& model, double edgewise
 // Change of load `index` across [from, to] after halving the interval `halvings` times,
 // always keeping the half where that load changes most: a continuous load's change shrinks
 // with the interval, a jump does not.
-double change_after_refinement(const bemt::BemtModel& model, double edgewise, double from, double to,
-                               const std::vector<double>& speeds, std::size_t index, int halvings) {
+double change_after_refinement(const bemt::BemtModel& model, double edgewise, double from,
+                               double to, const std::vector<double>& speeds, std::size_t index,
+                               int halvings) {
   double low = from, high = to;
   for (int h = 0; h < halvings; ++h) {
     const double middle = 0.5 * (low + high);
@@ -154,8 +160,9 @@ double change_after_refinement(const bemt::BemtModel& model, double edgewise, do
 TEST(AnyRotorState, GivesFiniteConvergedContinuousLoadsThroughTheVortexRingAndWindmillStates) {
   const bemt::BemtSettings settings;
   for (const bool coaxial : {false, true}) {
-    const flight::Vehicle vehicle = coaxial ? bemt_test::coaxial_unit_vehicle(bemt_test::test_propeller(), 0.3)
-                                            : bemt_test::single_rotor_vehicle(bemt_test::test_propeller());
+    const flight::Vehicle vehicle =
+        coaxial ? bemt_test::coaxial_unit_vehicle(bemt_test::test_propeller(), 0.3)
+                : bemt_test::single_rotor_vehicle(bemt_test::test_propeller());
     const bemt::BemtModel model(vehicle, rho, settings);
     const std::vector<double> speeds(model.rotor_count(), 200.0);
     const std::vector<double> hover = rotor_loads_at(model, 0.0, 0.0, speeds);
@@ -164,7 +171,8 @@ TEST(AnyRotorState, GivesFiniteConvergedContinuousLoadsThroughTheVortexRingAndWi
       const double step = 0.05;  // [m/s]
       std::vector<double> previous = rotor_loads_at(model, edgewise, 15.0, speeds);
       for (double vertical = 15.0 - step; vertical >= -45.0; vertical -= step) {
-        for (const bemt::RotorSolution& s : model.solve_rotors(moving({edgewise, vertical, 0.0}), speeds)) {
+        for (const bemt::RotorSolution& s :
+             model.solve_rotors(moving({edgewise, vertical, 0.0}), speeds)) {
           ASSERT_TRUE(std::isfinite(s.thrust_N) && std::isfinite(s.shaft_torque_Nm) &&
                       std::isfinite(s.induced_velocity_m_s) && s.in_plane_force_body.allFinite() &&
                       s.hub_moment_body.allFinite())
@@ -176,8 +184,9 @@ TEST(AnyRotorState, GivesFiniteConvergedContinuousLoadsThroughTheVortexRingAndWi
           // A step that changes a load by more than 0.5 % of its hover value is refined
           // 14 times (to 3 um/s); a continuous load then changes by far less than 0.1 %.
           if (std::abs(now[i] - previous[i]) <= 0.005 * hover[i]) continue;
-          EXPECT_LT(change_after_refinement(model, edgewise, vertical + step, vertical, speeds, i, 14),
-                    0.001 * hover[i])
+          EXPECT_LT(
+              change_after_refinement(model, edgewise, vertical + step, vertical, speeds, i, 14),
+              0.001 * hover[i])
               << "load " << i << " edgewise " << edgewise << " vertical " << vertical;
         }
         previous = now;
@@ -188,9 +197,10 @@ TEST(AnyRotorState, GivesFiniteConvergedContinuousLoadsThroughTheVortexRingAndWi
 
 TEST(AnyRotorState, StaysFiniteAndConvergedAtExtremeSpeedsAndFlows) {
   const bemt::BemtSettings settings;
-  const bemt::BemtModel model(bemt_test::coaxial_unit_vehicle(bemt_test::test_propeller(), 0.3), rho, settings);
-  const Eigen::Vector3d flows[] = {{60.0, 0.0, 0.0}, {0.0, -80.0, 0.0}, {0.0, 80.0, 0.0}, {-30.0, 30.0, 10.0},
-                                   {5.0, -12.6, 0.0}, {0.0, 1e-9, 0.0}};
+  const bemt::BemtModel model(bemt_test::coaxial_unit_vehicle(bemt_test::test_propeller(), 0.3),
+                              rho, settings);
+  const Eigen::Vector3d flows[] = {{60.0, 0.0, 0.0},    {0.0, -80.0, 0.0}, {0.0, 80.0, 0.0},
+                                   {-30.0, 30.0, 10.0}, {5.0, -12.6, 0.0}, {0.0, 1e-9, 0.0}};
   for (const double speed : {-100.0, 0.0, 1e-3, 50.0, 400.0}) {
     for (const Eigen::Vector3d& velocity : flows) {
       fluid::BodyMotion m = moving(velocity);
@@ -198,7 +208,8 @@ TEST(AnyRotorState, StaysFiniteAndConvergedAtExtremeSpeedsAndFlows) {
       const fluid::AeroLoads loads = model.compute(m, std::vector<double>{speed, speed});
       EXPECT_TRUE(loads.force_world.allFinite() && loads.torque_body.allFinite())
           << "speed " << speed << " velocity " << velocity.transpose();
-      for (const bemt::RotorSolution& s : model.solve_rotors(m, std::vector<double>{speed, speed})) {
+      for (const bemt::RotorSolution& s :
+           model.solve_rotors(m, std::vector<double>{speed, speed})) {
         EXPECT_LT(s.inflow_iterations, settings.max_inflow_iterations)
             << "speed " << speed << " velocity " << velocity.transpose();
       }
@@ -217,8 +228,8 @@ TEST(DescendingRotor, InducedVelocityRisesInTheVortexRingStateAndJoinsTheWindmil
   const double ring_hover_induced = std::sqrt(ring.thrust_N / (2.0 * rho * area));
   EXPECT_GT(ring.induced_velocity_m_s / ring_hover_induced, 1.2);
   EXPECT_LT(ring.induced_velocity_m_s / ring_hover_induced, 2.0);
-  // Windmill brake state, V_n = -4 v_h: momentum theory holds again, v_i = -V/2 - sqrt(V^2/4 - v_h^2);
-  // the model's vortex-ring floor keeps it within 10 % below (README.md).
+  // Windmill brake state, V_n = -4 v_h: momentum theory holds again, v_i = -V/2 - sqrt(V^2/4 -
+  // v_h^2); the model's vortex-ring floor keeps it within 10 % below (README.md).
   const bemt::RotorSolution windmill = solve_single(model, moving({0.0, -60.0, 0.0}), 200.0);
   const double vh = std::sqrt(windmill.thrust_N / (2.0 * rho * area));
   const double descent = 60.0;
@@ -255,7 +266,8 @@ TEST(CoaxialUnit, LowerRotorGivesLessThrustThanTheUpperInHoverAsTheClimbAnalogyP
   EXPECT_NEAR(lower.overlap_fraction, 0.5, 1e-12);
   EXPECT_NEAR(lower.slipstream_velocity_m_s, upper.induced_velocity_m_s, 1e-12);
   const double area = unit.disk_area_m2(1);
-  EXPECT_NEAR(2.0 * rho * area * lower.induced_velocity_m_s * (upper.induced_velocity_m_s + lower.induced_velocity_m_s),
+  EXPECT_NEAR(2.0 * rho * area * lower.induced_velocity_m_s *
+                  (upper.induced_velocity_m_s + lower.induced_velocity_m_s),
               lower.thrust_N, 1e-6 * lower.thrust_N);
 }
 
@@ -272,7 +284,8 @@ TEST(CoaxialUnit, EqualThrustHoverCostsTheMomentumTheoryInterferenceFactor) {
   };
   const double target = solve_at(upper_speed)[0].thrust_N;
   double speed_a = upper_speed, speed_b = 1.2 * upper_speed;
-  double gap_a = solve_at(speed_a)[1].thrust_N - target, gap_b = solve_at(speed_b)[1].thrust_N - target;
+  double gap_a = solve_at(speed_a)[1].thrust_N - target,
+         gap_b = solve_at(speed_b)[1].thrust_N - target;
   for (int i = 0; i < 30 && std::abs(gap_b) > 1e-10 * target; ++i) {  // secant on the lower speed
     const double next = speed_b - gap_b * (speed_b - speed_a) / (gap_b - gap_a);
     speed_a = speed_b, gap_a = gap_b;
@@ -289,8 +302,10 @@ TEST(CoaxialUnit, EqualThrustHoverCostsTheMomentumTheoryInterferenceFactor) {
 TEST(CoaxialUnit, WithoutInterferenceTheLowerRotorActsAlone) {
   bemt::BemtSettings settings;
   settings.coaxial_interference = false;
-  const bemt::BemtModel unit(bemt_test::coaxial_unit_vehicle(bemt_test::test_propeller(), 0.3), rho, settings);
-  const std::vector<bemt::RotorSolution> s = unit.solve_rotors(fluid::BodyMotion{}, std::vector<double>{200.0, 200.0});
+  const bemt::BemtModel unit(bemt_test::coaxial_unit_vehicle(bemt_test::test_propeller(), 0.3), rho,
+                             settings);
+  const std::vector<bemt::RotorSolution> s =
+      unit.solve_rotors(fluid::BodyMotion{}, std::vector<double>{200.0, 200.0});
   EXPECT_DOUBLE_EQ(s[1].thrust_N, s[0].thrust_N);
   EXPECT_EQ(s[1].slipstream_velocity_m_s, 0.0);
 }
@@ -329,7 +344,8 @@ TEST(CircleOverlap, MatchesTheLensAreaOfEqualCirclesAndTheLimits) {
   EXPECT_NEAR(bemt::circle_overlap_area(0.3, r, 0.2), pi * 0.09, 1e-15);  // small one inside
   for (const double d : {0.1, 0.35, 0.7, 1.1, 1.39}) {
     // Two equal circles: A = 2 r^2 acos(d / 2r) - (d / 2) sqrt(4 r^2 - d^2).
-    const double lens = 2.0 * r * r * std::acos(d / (2.0 * r)) - 0.5 * d * std::sqrt(4.0 * r * r - d * d);
+    const double lens =
+        2.0 * r * r * std::acos(d / (2.0 * r)) - 0.5 * d * std::sqrt(4.0 * r * r - d * d);
     EXPECT_NEAR(bemt::circle_overlap_area(r, r, d), lens, 1e-12) << d;
   }
 }

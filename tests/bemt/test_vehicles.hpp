@@ -1,10 +1,8 @@
 #pragma once
 // Hand-built vehicles for the bemt tests (independent of the vehicle-file loader).
 
-#include <flight/vehicle.hpp>
-
 #include <Eigen/Core>
-
+#include <flight/vehicle.hpp>
 #include <string>
 
 namespace bemt_test {
@@ -40,8 +38,9 @@ inline flight::Vehicle empty_vehicle() {
   return v;
 }
 
-inline flight::Rotor make_rotor(const std::string& name, int unit, int level, const Eigen::Vector3d& position_m,
-                                const Eigen::Vector3d& axis, int spin, const std::string& propeller) {
+inline flight::Rotor make_rotor(const std::string& name, int unit, int level,
+                                const Eigen::Vector3d& position_m, const Eigen::Vector3d& axis,
+                                int spin, const std::string& propeller) {
   flight::Rotor r;
   r.name = name;
   r.unit = unit;
@@ -54,12 +53,13 @@ inline flight::Rotor make_rotor(const std::string& name, int unit, int level, co
 }
 
 // One rotor at `position_m` (the centre of mass is the origin), thrust along +y.
-inline flight::Vehicle single_rotor_vehicle(const flight::Propeller& propeller,
-                                            const Eigen::Vector3d& position_m = Eigen::Vector3d::Zero(),
-                                            int spin = 1) {
+inline flight::Vehicle single_rotor_vehicle(
+    const flight::Propeller& propeller, const Eigen::Vector3d& position_m = Eigen::Vector3d::Zero(),
+    int spin = 1) {
   flight::Vehicle v = empty_vehicle();
   v.propellers.push_back(propeller);
-  v.rotors.push_back(make_rotor("solo", 0, 0, position_m, Eigen::Vector3d::UnitY(), spin, propeller.name));
+  v.rotors.push_back(
+      make_rotor("solo", 0, 0, position_m, Eigen::Vector3d::UnitY(), spin, propeller.name));
   return v;
 }
 
@@ -67,9 +67,10 @@ inline flight::Vehicle single_rotor_vehicle(const flight::Propeller& propeller,
 inline flight::Vehicle coaxial_unit_vehicle(const flight::Propeller& propeller, double spacing_m) {
   flight::Vehicle v = empty_vehicle();
   v.propellers.push_back(propeller);
-  v.rotors.push_back(make_rotor("upper", 0, 0, Eigen::Vector3d(0.0, spacing_m, 0.0), Eigen::Vector3d::UnitY(), 1,
-                                propeller.name));
-  v.rotors.push_back(make_rotor("lower", 0, 1, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitY(), -1, propeller.name));
+  v.rotors.push_back(make_rotor("upper", 0, 0, Eigen::Vector3d(0.0, spacing_m, 0.0),
+                                Eigen::Vector3d::UnitY(), 1, propeller.name));
+  v.rotors.push_back(make_rotor("lower", 0, 1, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitY(),
+                                -1, propeller.name));
   return v;
 }
 
@@ -83,10 +84,10 @@ inline flight::Vehicle octorotor_vehicle(const flight::Propeller& propeller) {
   for (int unit = 0; unit < 4; ++unit) {
     const Eigen::Vector3d upper(corners[unit][0], 0.45, corners[unit][1]);
     const Eigen::Vector3d lower(corners[unit][0], 0.15, corners[unit][1]);
-    v.rotors.push_back(make_rotor(std::string(unit_names[unit]) + "_upper", unit, 0, upper, Eigen::Vector3d::UnitY(),
-                                  upper_spin[unit], propeller.name));
-    v.rotors.push_back(make_rotor(std::string(unit_names[unit]) + "_lower", unit, 1, lower, Eigen::Vector3d::UnitY(),
-                                  -upper_spin[unit], propeller.name));
+    v.rotors.push_back(make_rotor(std::string(unit_names[unit]) + "_upper", unit, 0, upper,
+                                  Eigen::Vector3d::UnitY(), upper_spin[unit], propeller.name));
+    v.rotors.push_back(make_rotor(std::string(unit_names[unit]) + "_lower", unit, 1, lower,
+                                  Eigen::Vector3d::UnitY(), -upper_spin[unit], propeller.name));
   }
   v.fuselage_drag.area_m2 = Eigen::Vector3d(0.86, 2.2, 1.4);
   v.fuselage_drag.drag_coefficient = Eigen::Vector3d(0.5, 1.0, 0.8);

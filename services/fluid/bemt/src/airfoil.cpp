@@ -31,15 +31,16 @@ double wrap_half_turn(double angle_rad) {
 }  // namespace
 
 double naca_four_digit_zero_lift_angle(const std::string& designation) {
-  const bool four_digits = designation.size() == 4 &&
-                           std::all_of(designation.begin(), designation.end(),
-                                       [](unsigned char c) { return std::isdigit(c) != 0; });
+  const bool four_digits =
+      designation.size() == 4 && std::all_of(designation.begin(), designation.end(),
+                                             [](unsigned char c) { return std::isdigit(c) != 0; });
   if (!four_digits) {
-    throw std::invalid_argument("NACA section '" + designation + "': expected four digits, e.g. 4412");
+    throw std::invalid_argument("NACA section '" + designation +
+                                "': expected four digits, e.g. 4412");
   }
-  const double max_camber = (designation[0] - '0') / 100.0;           // m [chord]
-  const double max_camber_position = (designation[1] - '0') / 10.0;   // p [chord]
-  if (max_camber == 0.0) return 0.0;                                   // symmetric section
+  const double max_camber = (designation[0] - '0') / 100.0;          // m [chord]
+  const double max_camber_position = (designation[1] - '0') / 10.0;  // p [chord]
+  if (max_camber == 0.0) return 0.0;                                 // symmetric section
   if (max_camber_position <= 0.0 || max_camber_position >= 1.0) {
     throw std::invalid_argument("NACA section '" + designation +
                                 "': cambered section needs a camber position digit 1..9");
@@ -55,7 +56,8 @@ double naca_four_digit_zero_lift_angle(const std::string& designation) {
   return -(fore + aft) / pi;
 }
 
-SectionPolar naca_four_digit_polar(const std::string& designation, const SectionConstants& constants) {
+SectionPolar naca_four_digit_polar(const std::string& designation,
+                                   const SectionConstants& constants) {
   return SectionPolar{naca_four_digit_zero_lift_angle(designation), constants};
 }
 
@@ -67,8 +69,8 @@ SectionCoefficients SectionPolar::at_incidence(double incidence) const {
   const SectionConstants& k = constants;
   const double magnitude = std::abs(incidence);
   const double sign = incidence < 0.0 ? -1.0 : 1.0;
-  const double stall_incidence = k.max_lift_coefficient / k.lift_slope_per_rad;       // [rad]
-  const double plateau_end = 0.25 * pi;                                                // [rad]
+  const double stall_incidence = k.max_lift_coefficient / k.lift_slope_per_rad;  // [rad]
+  const double plateau_end = 0.25 * pi;                                          // [rad]
 
   SectionCoefficients c;
   if (magnitude <= stall_incidence) {

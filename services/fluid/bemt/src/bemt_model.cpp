@@ -1,13 +1,13 @@
 #include "bemt/bemt_model.hpp"
 
-#include "bemt/inflow.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+
+#include "bemt/inflow.hpp"
 
 namespace bemt {
 
@@ -19,14 +19,16 @@ void check_propeller(const flight::Propeller& p) {
   const bool usable = p.radius_m > 0.0 && p.hub_radius_m >= 0.0 && p.hub_radius_m < p.radius_m &&
                       p.blade_count >= 1 && p.root_chord_m > 0.0 && p.tip_chord_m > 0.0;
   if (!usable) {
-    throw std::invalid_argument("propeller '" + p.name +
-                                "': needs 0 <= hub radius < radius, at least one blade and positive chords");
+    throw std::invalid_argument(
+        "propeller '" + p.name +
+        "': needs 0 <= hub radius < radius, at least one blade and positive chords");
   }
 }
 
 // A unit vector in the disk plane of `axis`, fixed for the rotor (azimuth origin in still air).
 Eigen::Vector3d perpendicular_unit(const Eigen::Vector3d& axis) {
-  const Eigen::Vector3d seed = std::abs(axis.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d seed =
+      std::abs(axis.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   return (seed - seed.dot(axis) * axis).normalized();
 }
 
@@ -45,11 +47,13 @@ double small_arctan(double t) {
 // Incidence from zero lift, theta' - phi, in [-pi/2, pi/2), of an element with pitch theta'
 // above zero lift (given by its cosine and sine) in the flow U_T, U_P whose inflow angle is
 // phi = atan2(U_P, U_T): the flow components in chord axes are
-// U cos(theta' - phi) = cos theta' U_T + sin theta' U_P and U sin(theta' - phi) = sin theta' U_T - cos theta' U_P.
+// U cos(theta' - phi) = cos theta' U_T + sin theta' U_P and U sin(theta' - phi) = sin theta' U_T -
+// cos theta' U_P.
 double incidence_from_zero_lift(double pitch_cos, double pitch_sin, double ut, double up) {
   const double along_chord = pitch_cos * ut + pitch_sin * up;
   const double across_chord = pitch_sin * ut - pitch_cos * up;
-  if (along_chord > 0.0 && std::abs(across_chord) <= 0.25 * along_chord) return small_arctan(across_chord / along_chord);
+  if (along_chord > 0.0 && std::abs(across_chord) <= 0.25 * along_chord)
+    return small_arctan(across_chord / along_chord);
   const double incidence = std::atan2(across_chord, along_chord);  // (-pi, pi]
   // A section repeats every half turn beyond attached flow (airfoil.hpp).
   if (incidence >= 0.5 * pi) return incidence - pi;
@@ -78,7 +82,8 @@ double solve_increasing(Function&& evaluate, double start, double search_step, d
     ++evaluations;
     if (f.residual == 0.0) break;
     (f.residual > 0.0 ? above : below) = x;
-    double next = f.slope > 0.0 ? x - f.residual / f.slope : std::numeric_limits<double>::quiet_NaN();
+    double next =
+        f.slope > 0.0 ? x - f.residual / f.slope : std::numeric_limits<double>::quiet_NaN();
     if (!(std::isfinite(next) && next > below && next < above)) {
       if (std::isfinite(below) && std::isfinite(above)) {
         next = 0.5 * (below + above);
@@ -95,16 +100,19 @@ double solve_increasing(Function&& evaluate, double start, double search_step, d
 
 }  // namespace
 
-BemtModel::BemtModel(const flight::Vehicle& vehicle, double air_density_kg_m3, BemtSettings settings)
+BemtModel::BemtModel(const flight::Vehicle& vehicle, double air_density_kg_m3,
+                     BemtSettings settings)
     : vehicle_(vehicle), air_density_(air_density_kg_m3), settings_(settings) {
   if (!(air_density_ > 0.0)) throw std::invalid_argument("bemt: air density must be positive");
-  if (settings_.radial_stations < 1 || settings_.azimuth_stations < 1 || settings_.max_inflow_iterations < 1) {
+  if (settings_.radial_stations < 1 || settings_.azimuth_stations < 1 ||
+      settings_.max_inflow_iterations < 1) {
     throw std::invalid_argument("bemt: station and iteration counts must be positive");
   }
   const SectionConstants& section = settings_.section;
   if (!(section.lift_slope_per_rad > 0.0 && section.max_lift_coefficient > 0.0 &&
         section.max_lift_coefficient / section.lift_slope_per_rad < 0.25 * pi)) {
-    throw std::invalid_argument("bemt: section needs a positive lift slope and stall (cl_max / slope) below 45 deg");
+    throw std::invalid_argument(
+        "bemt: section needs a positive lift slope and stall (cl_max / slope) below 45 deg");
   }
   group_azimuth_stations(settings_.azimuth_stations);
 
@@ -118,7 +126,8 @@ BemtModel::RotorDisk BemtModel::make_disk(std::size_t rotor_index) const {
   const flight::Rotor& rotor = vehicle_.rotors.at(rotor_index);
   const flight::Propeller& propeller = vehicle_.propeller_of(rotor);
   check_propeller(propeller);
-  if (rotor.axis.norm() == 0.0) throw std::invalid_argument("rotor '" + rotor.name + "': zero axis");
+  if (rotor.axis.norm() == 0.0)
+    throw std::invalid_argument("rotor '" + rotor.name + "': zero axis");
   RotorDisk disk;
   disk.axis_body = rotor.axis.normalized();
   disk.in_plane_reference = perpendicular_unit(disk.axis_body);
@@ -137,10 +146,12 @@ BemtModel::RotorDisk BemtModel::make_disk(std::size_t rotor_index) const {
     const double twist = linear(propeller.root_twist_deg, propeller.tip_twist_deg, fraction);
     disk.station_radius_m.push_back(propeller.hub_radius_m + fraction * span);
     disk.station_pitch_rad.push_back((propeller.collective_deg + twist) * pi / 180.0);
-    disk.station_load_scale.push_back(0.5 * air_density_ * chord * width * propeller.blade_count / azimuths);
+    disk.station_load_scale.push_back(0.5 * air_density_ * chord * width * propeller.blade_count /
+                                      azimuths);
     const double r = disk.station_radius_m.back();
     const double q = disk.station_load_scale.back();
-    const double pitch_above_zero_lift = disk.station_pitch_rad.back() - disk.polar.zero_lift_angle_rad;
+    const double pitch_above_zero_lift =
+        disk.station_pitch_rad.back() - disk.polar.zero_lift_angle_rad;
     disk.station_pitch_cos.push_back(std::cos(pitch_above_zero_lift));
     disk.station_pitch_sin.push_back(std::sin(pitch_above_zero_lift));
     disk.guess_pitch_r2 += q * pitch_above_zero_lift * r * r;
@@ -157,7 +168,8 @@ void BemtModel::group_azimuth_stations(int azimuths) {
   std::vector<bool> taken(static_cast<std::size_t>(azimuths), false);
   for (int j = 0; j < azimuths; ++j) {
     if (taken[static_cast<std::size_t>(j)]) continue;
-    const int mirror = azimuths % 2 == 0 ? ((azimuths / 2 - 1 - j) % azimuths + azimuths) % azimuths : j;
+    const int mirror =
+        azimuths % 2 == 0 ? ((azimuths / 2 - 1 - j) % azimuths + azimuths) % azimuths : j;
     AzimuthGroup group;
     group.sine = std::sin(azimuth(j));
     group.stations = mirror == j ? 1.0 : 2.0;
@@ -185,10 +197,12 @@ void BemtModel::pair_coaxial_rotors() {
   }
 }
 
-BemtModel::HubFlow BemtModel::hub_flow(const RotorDisk& disk, const fluid::BodyMotion& motion) const {
+BemtModel::HubFlow BemtModel::hub_flow(const RotorDisk& disk,
+                                       const fluid::BodyMotion& motion) const {
   // Still air: the air moves relative to the hub at minus the hub's own velocity.
   const Eigen::Vector3d body_velocity = motion.orientation.conjugate() * motion.velocity_world;
-  const Eigen::Vector3d hub_velocity = body_velocity + motion.angular_velocity_body.cross(disk.hub_body_m);
+  const Eigen::Vector3d hub_velocity =
+      body_velocity + motion.angular_velocity_body.cross(disk.hub_body_m);
   const Eigen::Vector3d air = -hub_velocity;
   HubFlow flow;
   flow.axial_m_s = -air.dot(disk.axis_body);
@@ -204,8 +218,8 @@ BemtModel::HubFlow BemtModel::hub_flow(const RotorDisk& disk, const fluid::BodyM
 // radius r sees U_T = Omega r + spin V_t sin(psi) and U_P; lift and drag per unit span
 // rho/2 U^2 c (cl, cd) give dT = q U (cl U_T - cd U_P) along the axis and the in-plane force
 // dF = q U (cl U_P + cd U_T) against the blade's motion, q = rho/2 c dr blades / azimuths.
-BemtModel::DiskSums BemtModel::integrate_disk(const RotorDisk& disk, double speed_rad_s, const HubFlow& flow,
-                                              double axial_inflow_m_s) const {
+BemtModel::DiskSums BemtModel::integrate_disk(const RotorDisk& disk, double speed_rad_s,
+                                              const HubFlow& flow, double axial_inflow_m_s) const {
   DiskSums sums;
   const double up = axial_inflow_m_s;
   const std::size_t stations = disk.station_radius_m.size();
@@ -235,7 +249,8 @@ BemtModel::DiskSums BemtModel::integrate_disk(const RotorDisk& disk, double spee
       const double coefficient_per_inflow =
           angle_per_inflow * (c.lift_per_angle * ut - c.drag_per_angle * up) - c.drag;
       thrust += element_thrust;
-      thrust_per_inflow += q * (up * inverse_speed * axial_coefficient + speed * coefficient_per_inflow);
+      thrust_per_inflow +=
+          q * (up * inverse_speed * axial_coefficient + speed * coefficient_per_inflow);
       moment_arm_thrust += element_thrust * r;
       drag += element_drag;
       torque += element_drag * r;
@@ -260,7 +275,8 @@ double BemtModel::first_inflow_guess(const RotorDisk& disk, double speed_rad_s, 
                                      double axial_m_s) const {
   const double scale = disk.polar.constants.lift_slope_per_rad * settings_.azimuth_stations;
   const double thrust_at_zero_inflow =
-      scale * (speed_rad_s * speed_rad_s * disk.guess_pitch_r2 + 0.5 * flow.in_plane_m_s * flow.in_plane_m_s * disk.guess_pitch);
+      scale * (speed_rad_s * speed_rad_s * disk.guess_pitch_r2 +
+               0.5 * flow.in_plane_m_s * flow.in_plane_m_s * disk.guess_pitch);
   const double thrust_per_inflow = scale * std::abs(speed_rad_s) * disk.guess_r;
   const double momentum_scale = 2.0 * air_density_ * disk.disk_area_m2;
   auto balance = [&](double induced) {
@@ -268,12 +284,15 @@ double BemtModel::first_inflow_guess(const RotorDisk& disk, double speed_rad_s, 
     const double thrust = thrust_at_zero_inflow - thrust_per_inflow * (axial_m_s + induced);
     return ResidualAndSlope{
         momentum_scale * induced * mass_flow - thrust,
-        momentum_scale * (mass_flow + induced * mass_flow_velocity_per_induced(flow.in_plane_m_s, axial_m_s, induced)) +
+        momentum_scale * (mass_flow + induced * mass_flow_velocity_per_induced(
+                                                    flow.in_plane_m_s, axial_m_s, induced)) +
             thrust_per_inflow};
   };
-  const double reference_speed = std::abs(speed_rad_s) * disk.radius_m + std::abs(axial_m_s) + flow.in_plane_m_s;
+  const double reference_speed =
+      std::abs(speed_rad_s) * disk.radius_m + std::abs(axial_m_s) + flow.in_plane_m_s;
   int evaluations = 0;
-  return solve_increasing(balance, 0.0, 0.05 * reference_speed + 1e-3, 1e-6 * (reference_speed + 1e-3), 60, evaluations);
+  return solve_increasing(balance, 0.0, 0.05 * reference_speed + 1e-3,
+                          1e-6 * (reference_speed + 1e-3), 60, evaluations);
 }
 
 RotorSolution BemtModel::solve_rotor(const RotorDisk& disk, double speed_rad_s, const HubFlow& flow,
@@ -281,7 +300,8 @@ RotorSolution BemtModel::solve_rotor(const RotorDisk& disk, double speed_rad_s, 
   // The slipstream of an upper rotor enters like a climb velocity (README.md).
   const double axial = flow.axial_m_s + slipstream_m_s;
   const double momentum_scale = 2.0 * air_density_ * disk.disk_area_m2;  // [kg/m] T = 2 rho A v V'
-  const double reference_speed = std::abs(speed_rad_s) * disk.radius_m + std::abs(axial) + flow.in_plane_m_s;
+  const double reference_speed =
+      std::abs(speed_rad_s) * disk.radius_m + std::abs(axial) + flow.in_plane_m_s;
 
   // F(v) = 2 rho A v V'(v) - T_BET(v) increases with v: the momentum side strictly
   // (inflow.hpp), the blade side falls as inflow unloads the blades.
@@ -291,14 +311,16 @@ RotorSolution BemtModel::solve_rotor(const RotorDisk& disk, double speed_rad_s, 
     const double mass_flow = mass_flow_velocity(flow.in_plane_m_s, axial, induced);
     return ResidualAndSlope{
         momentum_scale * induced * mass_flow - sums.thrust_N,
-        momentum_scale * (mass_flow + induced * mass_flow_velocity_per_induced(flow.in_plane_m_s, axial, induced)) -
+        momentum_scale * (mass_flow + induced * mass_flow_velocity_per_induced(flow.in_plane_m_s,
+                                                                               axial, induced)) -
             sums.thrust_per_inflow};
   };
   const double start = first_inflow_guess(disk, speed_rad_s, flow, axial);
   int passes = 0;
   const double induced =
       solve_increasing(balance, start, std::max(std::abs(start), 0.05 * reference_speed + 1e-3),
-                       settings_.inflow_tolerance * std::max(reference_speed, 1e-6), settings_.max_inflow_iterations, passes);
+                       settings_.inflow_tolerance * std::max(reference_speed, 1e-6),
+                       settings_.max_inflow_iterations, passes);
 
   RotorSolution solution;
   solution.thrust_N = sums.thrust_N;
@@ -310,17 +332,19 @@ RotorSolution BemtModel::solve_rotor(const RotorDisk& disk, double speed_rad_s, 
   solution.in_plane_velocity_m_s = flow.in_plane_m_s;
   const Eigen::Vector3d along = flow.in_plane_direction;
   const Eigen::Vector3d across = disk.axis_body.cross(along);
-  solution.in_plane_force_body = sums.in_plane_force_along_flow * along + sums.in_plane_force_across_flow * across;
-  solution.hub_moment_body = sums.hub_moment_along_flow * along + sums.hub_moment_across_flow * across;
+  solution.in_plane_force_body =
+      sums.in_plane_force_along_flow * along + sums.in_plane_force_across_flow * across;
+  solution.hub_moment_body =
+      sums.hub_moment_along_flow * along + sums.hub_moment_across_flow * across;
   solution.inflow_iterations = passes;
   return solution;
 }
 
-std::vector<RotorSolution> BemtModel::solve_rotors(const fluid::BodyMotion& motion,
-                                                   std::span<const double> rotor_speed_rad_s) const {
+std::vector<RotorSolution> BemtModel::solve_rotors(
+    const fluid::BodyMotion& motion, std::span<const double> rotor_speed_rad_s) const {
   if (rotor_speed_rad_s.size() != rotors_.size()) {
-    throw std::invalid_argument("bemt: got " + std::to_string(rotor_speed_rad_s.size()) + " rotor speeds for " +
-                                std::to_string(rotors_.size()) + " rotors");
+    throw std::invalid_argument("bemt: got " + std::to_string(rotor_speed_rad_s.size()) +
+                                " rotor speeds for " + std::to_string(rotors_.size()) + " rotors");
   }
   std::vector<RotorSolution> solutions(rotors_.size());
   std::vector<HubFlow> flows;
@@ -336,9 +360,11 @@ std::vector<RotorSolution> BemtModel::solve_rotors(const fluid::BodyMotion& moti
     if (disk.upper_rotor < 0) continue;
     const std::size_t upper = static_cast<std::size_t>(disk.upper_rotor);
     const double upper_induced = solutions[upper].induced_velocity_m_s;
-    const double displacement = wake_displacement(disk.spacing_below_upper_m, flows[upper].in_plane_m_s,
-                                                  flows[upper].axial_m_s, upper_induced);
-    const double overlap = coaxial_overlap_fraction(rotors_[upper].radius_m, disk.radius_m, displacement);
+    const double displacement =
+        wake_displacement(disk.spacing_below_upper_m, flows[upper].in_plane_m_s,
+                          flows[upper].axial_m_s, upper_induced);
+    const double overlap =
+        coaxial_overlap_fraction(rotors_[upper].radius_m, disk.radius_m, displacement);
     const double reach = upper_wake_reach(flows[upper].axial_m_s, upper_induced);
     // Fully contracted upper wake: twice the upper induced velocity, averaged over the lower disk.
     const double slipstream = overlap * reach * 2.0 * upper_induced;
@@ -354,7 +380,8 @@ Eigen::Vector3d BemtModel::fuselage_drag_body(const Eigen::Vector3d& velocity_bo
          velocity_body_m_s.cwiseProduct(drag.drag_coefficient).cwiseProduct(drag.area_m2);
 }
 
-fluid::AeroLoads BemtModel::compute(const fluid::BodyMotion& motion, std::span<const double> rotor_speed_rad_s) const {
+fluid::AeroLoads BemtModel::compute(const fluid::BodyMotion& motion,
+                                    std::span<const double> rotor_speed_rad_s) const {
   const std::vector<RotorSolution> solutions = solve_rotors(motion, rotor_speed_rad_s);
   const Eigen::Matrix3d body_to_world = motion.orientation.normalized().toRotationMatrix();
   fluid::AeroLoads loads;

@@ -38,14 +38,20 @@ double circle_overlap_area(double radius1_m, double radius2_m, double distance_m
     return std::numbers::pi * r * r;
   }
   // Two circular segments (lens area).
-  const double half_angle1 = std::acos(std::clamp((d * d + r1 * r1 - r2 * r2) / (2.0 * d * r1), -1.0, 1.0));
-  const double half_angle2 = std::acos(std::clamp((d * d + r2 * r2 - r1 * r1) / (2.0 * d * r2), -1.0, 1.0));
-  const double kite = 0.5 * std::sqrt(std::max(0.0, (-d + r1 + r2) * (d + r1 - r2) * (d - r1 + r2) * (d + r1 + r2)));
+  const double half_angle1 =
+      std::acos(std::clamp((d * d + r1 * r1 - r2 * r2) / (2.0 * d * r1), -1.0, 1.0));
+  const double half_angle2 =
+      std::acos(std::clamp((d * d + r2 * r2 - r1 * r1) / (2.0 * d * r2), -1.0, 1.0));
+  const double kite =
+      0.5 *
+      std::sqrt(std::max(0.0, (-d + r1 + r2) * (d + r1 - r2) * (d - r1 + r2) * (d + r1 + r2)));
   return r1 * r1 * half_angle1 + r2 * r2 * half_angle2 - kite;
 }
 
-double wake_displacement(double spacing_m, double in_plane_m_s, double axial_m_s, double upper_induced_m_s) {
-  const double through = axial_m_s + upper_induced_m_s;  // [m/s] wake transport towards the lower plane
+double wake_displacement(double spacing_m, double in_plane_m_s, double axial_m_s,
+                         double upper_induced_m_s) {
+  const double through =
+      axial_m_s + upper_induced_m_s;  // [m/s] wake transport towards the lower plane
   if (through <= 0.0) return std::numeric_limits<double>::infinity();
   return spacing_m * in_plane_m_s / through;
 }
@@ -55,7 +61,8 @@ double upper_wake_reach(double axial_m_s, double upper_induced_m_s) {
   return std::clamp((axial_m_s + upper_induced_m_s) / std::abs(upper_induced_m_s), 0.0, 1.0);
 }
 
-double coaxial_overlap_fraction(double upper_radius_m, double lower_radius_m, double displacement_m) {
+double coaxial_overlap_fraction(double upper_radius_m, double lower_radius_m,
+                                double displacement_m) {
   if (!std::isfinite(displacement_m)) return 0.0;
   const double wake_radius = upper_radius_m / std::numbers::sqrt2;
   const double lower_area = std::numbers::pi * lower_radius_m * lower_radius_m;

@@ -23,7 +23,8 @@ double circle_overlap_area(double radius1_m, double radius2_m, double distance_m
 // How far [m] the upper rotor's wake centre has moved in the disk plane when it reaches a
 // plane `spacing` [m] below: spacing * tan(chi), wake skew chi = atan(V_t / (V_n + v_i)).
 // Infinite when the upper wake does not travel towards the lower rotor (V_n + v_i <= 0).
-double wake_displacement(double spacing_m, double in_plane_m_s, double axial_m_s, double upper_induced_m_s);
+double wake_displacement(double spacing_m, double in_plane_m_s, double axial_m_s,
+                         double upper_induced_m_s);
 
 // How much of the upper rotor's slipstream reaches the lower plane, in [0, 1]: all of it while
 // the flow through the upper disk, V_n + v_i, is at least |v_i| (hover, climb, level flight),
@@ -34,6 +35,7 @@ double upper_wake_reach(double axial_m_s, double upper_induced_m_s);
 // Fraction of the lower disk (radius lower_radius) covered by the upper rotor's fully
 // contracted wake (radius upper_radius / sqrt(2), area half the upper disk) displaced by
 // `displacement` [m]: between 0 and 1/2 for equal radii.
-double coaxial_overlap_fraction(double upper_radius_m, double lower_radius_m, double displacement_m);
+double coaxial_overlap_fraction(double upper_radius_m, double lower_radius_m,
+                                double displacement_m);
 
 }  // namespace bemt
