@@ -34,20 +34,22 @@ TEST(NacaZeroLiftAngle, RefusesDesignationsThatAreNotFourDigits) {
 
 TEST(SectionPolar, LiftFollowsTheLiftSlopeBelowStallAndIsCappedAtMaximumLift) {
   const bemt::SectionPolar polar = bemt::naca_four_digit_polar("4412", {});
-  const double slope = polar.constants.lift_slope_per_rad;
+  const double slope = polar.constants().lift_slope_per_rad;
   const double alpha = 4.0 * degree;
-  EXPECT_NEAR(polar.at(alpha).lift, slope * (alpha - polar.zero_lift_angle_rad), 1e-14);
-  EXPECT_NEAR(polar.at(polar.zero_lift_angle_rad).drag, polar.constants.drag_at_zero_lift, 1e-15);
+  EXPECT_NEAR(polar.at(alpha).lift, slope * (alpha - polar.zero_lift_angle_rad()), 1e-14);
+  EXPECT_NEAR(polar.at(polar.zero_lift_angle_rad()).drag, polar.constants().drag_at_zero_lift,
+              1e-15);
   for (double a = -40.0; a <= 40.0; a += 0.5) {
-    EXPECT_LE(std::abs(polar.at(a * degree).lift), polar.constants.max_lift_coefficient + 1e-12)
+    EXPECT_LE(std::abs(polar.at(a * degree).lift), polar.constants().max_lift_coefficient + 1e-12)
         << a;
   }
-  EXPECT_DOUBLE_EQ(polar.at(25.0 * degree).lift, polar.constants.max_lift_coefficient);
+  EXPECT_DOUBLE_EQ(polar.at(25.0 * degree).lift, polar.constants().max_lift_coefficient);
 }
 
 TEST(SectionPolar, CoefficientsAreContinuousAndTheirDerivativesMatchFiniteDifferences) {
   const bemt::SectionPolar polar = bemt::naca_four_digit_polar("4412", {});
-  const double stall = polar.constants.max_lift_coefficient / polar.constants.lift_slope_per_rad;
+  const double stall =
+      polar.constants().max_lift_coefficient / polar.constants().lift_slope_per_rad;
   const double kinks[] = {stall, 0.25 * std::numbers::pi,
                           0.5 * std::numbers::pi};  // |incidence| where the law changes
   const double step = 1e-4 * degree;
@@ -62,7 +64,7 @@ TEST(SectionPolar, CoefficientsAreContinuousAndTheirDerivativesMatchFiniteDiffer
     // by no more than the steepest slopes (lift slope; broadside drag 2 sin 2 alpha) allow.
     EXPECT_LT(std::abs(ahead.lift - behind.lift), 2.0 * step * 6.0) << a;
     EXPECT_LT(std::abs(ahead.drag - behind.drag), 2.0 * step * 2.5) << a;
-    const double incidence = std::remainder(alpha - polar.zero_lift_angle_rad, std::numbers::pi);
+    const double incidence = std::remainder(alpha - polar.zero_lift_angle_rad(), std::numbers::pi);
     bool near_kink = false;
     for (const double kink : kinks)
       near_kink = near_kink || std::abs(std::abs(incidence) - kink) < 2.0 * step;
@@ -76,7 +78,7 @@ TEST(SectionPolar, ApproachesBroadsideFlatPlateDragWhenTheFlowIsNormalToTheChord
   const bemt::SectionPolar polar = bemt::naca_four_digit_polar("0012", {});
   const bemt::SectionCoefficients normal = polar.at(90.0 * degree);
   EXPECT_NEAR(normal.lift, 0.0, 1e-12);
-  EXPECT_NEAR(normal.drag, polar.constants.normal_plate_drag, 0.05);
+  EXPECT_NEAR(normal.drag, polar.constants().normal_plate_drag, 0.05);
 }
 
 }  // namespace

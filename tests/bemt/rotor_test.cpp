@@ -27,10 +27,17 @@ bemt::RotorSolution solve_single(const bemt::BemtModel& model, const fluid::Body
   return model.solve_rotors(motion, speeds).front();
 }
 
+// The inflow converged to round-off, for checks of the model's momentum equations.
+bemt::BemtSettings tight_settings() {
+  bemt::BemtSettings settings;
+  settings.inflow_tolerance = 1e-13;
+  return settings;
+}
+
 // A drag-free, never-stalling symmetric section, so that the blade element reduces to thin
 // lifting theory and the shaft power is all induced power.
 bemt::BemtSettings inviscid_settings() {
-  bemt::BemtSettings settings;
+  bemt::BemtSettings settings = tight_settings();
   settings.section.drag_at_zero_lift = 0.0;
   settings.section.drag_due_to_lift = 0.0;
   settings.section.normal_plate_drag = 0.0;
@@ -90,8 +97,28 @@ TEST(HoveringRotor, ThrustAndTorqueScaleWithTheSquareOfRotorSpeed) {
   }
 }
 
+TEST(DefaultInflowTolerance, GivesLoadsWithinTenPpmOfTheFullyConvergedInflow) {
+  const flight::Vehicle unit = bemt_test::coaxial_unit_vehicle(bemt_test::test_propeller(), 0.3);
+  const bemt::BemtModel fast(unit, rho);
+  const bemt::BemtModel converged(unit, rho, tight_settings());
+  const std::vector<double> speeds{210.0, 205.0};
+  const Eigen::Vector3d flows[] = {
+      {0.0, 0.0, 0.0}, {16.7, 0.0, 0.0}, {8.0, 3.0, -2.0}, {2.0, -9.0, 0.0}};
+  for (const Eigen::Vector3d& velocity : flows) {
+    const std::vector<bemt::RotorSolution> a = fast.solve_rotors(moving(velocity), speeds);
+    const std::vector<bemt::RotorSolution> b = converged.solve_rotors(moving(velocity), speeds);
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      EXPECT_NEAR(a[k].thrust_N, b[k].thrust_N, 1e-5 * std::abs(b[k].thrust_N))
+          << velocity.transpose();
+      EXPECT_NEAR(a[k].shaft_torque_Nm, b[k].shaft_torque_Nm, 1e-5 * std::abs(b[k].shaft_torque_Nm))
+          << velocity.transpose();
+    }
+  }
+}
+
 TEST(ClimbingRotor, LosesThrustWithClimbRateAndObeysClimbMomentumTheory) {
-  const bemt::BemtModel model(bemt_test::single_rotor_vehicle(bemt_test::test_propeller()), rho);
+  const bemt::BemtModel model(bemt_test::single_rotor_vehicle(bemt_test::test_propeller()), rho,
+                              tight_settings());
   const double area = model.disk_area_m2(0);
   double previous_thrust = solve_single(model, fluid::BodyMotion{}, 200.0).thrust_N;
   for (const double climb : {0.5, 1.0, 2.0, 4.0, 8.0, 16.0}) {
@@ -107,7 +134,8 @@ TEST(ClimbingRotor, LosesThrustWithClimbRateAndObeysClimbMomentumTheory) {
 }
 
 TEST(EdgewiseRotor, InducedVelocityFallsTowardsGlauertsHighSpeedLimit) {
-  const bemt::BemtModel model(bemt_test::single_rotor_vehicle(bemt_test::test_propeller()), rho);
+  const bemt::BemtModel model(bemt_test::single_rotor_vehicle(bemt_test::test_propeller()), rho,
+                              tight_settings());
   const double area = model.disk_area_m2(0);
   const double hover_induced = solve_single(model, fluid::BodyMotion{}, 200.0).induced_velocity_m_s;
   double previous_gap = 1.0;
@@ -252,8 +280,8 @@ TEST(ParkedRotor, HasNoLoadsInStillAirAndOnlyDragInWind) {
 
 TEST(CoaxialUnit, LowerRotorGivesLessThrustThanTheUpperInHoverAsTheClimbAnalogyPredicts) {
   const flight::Propeller p = bemt_test::test_propeller();
-  const bemt::BemtModel unit(bemt_test::coaxial_unit_vehicle(p, 0.3), rho);
-  const bemt::BemtModel solo(bemt_test::single_rotor_vehicle(p), rho);
+  const bemt::BemtModel unit(bemt_test::coaxial_unit_vehicle(p, 0.3), rho, tight_settings());
+  const bemt::BemtModel solo(bemt_test::single_rotor_vehicle(p), rho, tight_settings());
   const std::vector<double> speeds{200.0, 200.0};
   const std::vector<bemt::RotorSolution> s = unit.solve_rotors(fluid::BodyMotion{}, speeds);
   const bemt::RotorSolution& upper = s[0];

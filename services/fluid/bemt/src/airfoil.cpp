@@ -21,6 +21,8 @@ double camber_integral_antiderivative(double theta, double max_camber_position) 
          (p - 0.5) * theta;
 }
 
+constexpr double deep_stall_start = 0.25 * pi;  // [rad] incidence where the cl_max plateau ends
+
 // Wraps an angle into [-pi/2, pi/2): beyond attached flow a blade section behaves like a
 // flat plate, whose coefficients repeat every pi (flow from the trailing edge).
 double wrap_half_turn(double angle_rad) {
@@ -58,43 +60,48 @@ double naca_four_digit_zero_lift_angle(const std::string& designation) {
 
 SectionPolar naca_four_digit_polar(const std::string& designation,
                                    const SectionConstants& constants) {
-  return SectionPolar{naca_four_digit_zero_lift_angle(designation), constants};
+  return SectionPolar(naca_four_digit_zero_lift_angle(designation), constants);
 }
 
+SectionPolar::SectionPolar(double zero_lift_angle_rad, const SectionConstants& constants)
+    : zero_lift_angle_rad_(zero_lift_angle_rad),
+      constants_(constants),
+      stall_incidence_rad_(constants.max_lift_coefficient / constants.lift_slope_per_rad),
+      stall_sin_squared_(std::sin(stall_incidence_rad_) * std::sin(stall_incidence_rad_)),
+      deep_stall_drag_scale_(constants.normal_plate_drag / (1.0 - stall_sin_squared_)),
+      deep_stall_lift_slope_(-constants.max_lift_coefficient / (0.5 * pi - deep_stall_start)) {}
+
 SectionCoefficients SectionPolar::at(double angle_of_attack_rad) const {
-  return at_incidence(wrap_half_turn(angle_of_attack_rad - zero_lift_angle_rad));
+  return at_incidence(wrap_half_turn(angle_of_attack_rad - zero_lift_angle_rad_));
 }
 
 SectionCoefficients SectionPolar::at_incidence(double incidence) const {
-  const SectionConstants& k = constants;
+  const SectionConstants& k = constants_;
   const double magnitude = std::abs(incidence);
   const double sign = incidence < 0.0 ? -1.0 : 1.0;
-  const double stall_incidence = k.max_lift_coefficient / k.lift_slope_per_rad;  // [rad]
-  const double plateau_end = 0.25 * pi;                                          // [rad]
 
   SectionCoefficients c;
-  if (magnitude <= stall_incidence) {
+  if (magnitude <= stall_incidence_rad_) {
     // Attached: thin-airfoil lift.
     c.lift = k.lift_slope_per_rad * incidence;
     c.lift_per_angle = k.lift_slope_per_rad;
-  } else if (magnitude <= plateau_end) {
+  } else if (magnitude <= deep_stall_start) {
     // Stalled: lift held at cl_max.
     c.lift = sign * k.max_lift_coefficient;
   } else {
     // Deep stall: lift falls linearly to zero when the flow is normal to the chord.
-    const double fraction = (0.5 * pi - magnitude) / (0.5 * pi - plateau_end);
-    c.lift = sign * k.max_lift_coefficient * fraction;
-    c.lift_per_angle = -k.max_lift_coefficient / (0.5 * pi - plateau_end);
+    c.lift = sign * k.max_lift_coefficient +
+             deep_stall_lift_slope_ * (incidence - sign * deep_stall_start);
+    c.lift_per_angle = deep_stall_lift_slope_;
   }
-  // Parabolic polar, plus beyond stall a rise towards broadside flat-plate drag.
+  // Parabolic polar, plus beyond stall a rise like sin^2 from zero at stall to cd_normal
+  // (plus cd0) broadside.
   c.drag = k.drag_at_zero_lift + k.drag_due_to_lift * c.lift * c.lift;
   c.drag_per_angle = 2.0 * k.drag_due_to_lift * c.lift * c.lift_per_angle;
-  if (magnitude > stall_incidence) {
-    // Grows like sin^2 from zero at stall to cd_normal (plus cd0) broadside.
-    const double stall_sin = std::sin(stall_incidence);
-    const double scale = k.normal_plate_drag / (1.0 - stall_sin * stall_sin);
-    c.drag += scale * (std::sin(incidence) * std::sin(incidence) - stall_sin * stall_sin);
-    c.drag_per_angle += scale * std::sin(2.0 * incidence);
+  if (magnitude > stall_incidence_rad_) {
+    const double sine = std::sin(incidence);
+    c.drag += deep_stall_drag_scale_ * (sine * sine - stall_sin_squared_);
+    c.drag_per_angle += deep_stall_drag_scale_ * 2.0 * sine * std::cos(incidence);
   }
   return c;
 }

@@ -151,7 +151,7 @@ BemtModel::RotorDisk BemtModel::make_disk(std::size_t rotor_index) const {
     const double r = disk.station_radius_m.back();
     const double q = disk.station_load_scale.back();
     const double pitch_above_zero_lift =
-        disk.station_pitch_rad.back() - disk.polar.zero_lift_angle_rad;
+        disk.station_pitch_rad.back() - disk.polar.zero_lift_angle_rad();
     disk.station_pitch_cos.push_back(std::cos(pitch_above_zero_lift));
     disk.station_pitch_sin.push_back(std::sin(pitch_above_zero_lift));
     disk.guess_pitch_r2 += q * pitch_above_zero_lift * r * r;
@@ -273,7 +273,7 @@ BemtModel::DiskSums BemtModel::integrate_disk(const RotorDisk& disk, double spee
 // blade-element thrust, which is linear in U_P (see RotorDisk). Cheap: no blade elements.
 double BemtModel::first_inflow_guess(const RotorDisk& disk, double speed_rad_s, const HubFlow& flow,
                                      double axial_m_s) const {
-  const double scale = disk.polar.constants.lift_slope_per_rad * settings_.azimuth_stations;
+  const double scale = disk.polar.constants().lift_slope_per_rad * settings_.azimuth_stations;
   const double thrust_at_zero_inflow =
       scale * (speed_rad_s * speed_rad_s * disk.guess_pitch_r2 +
                0.5 * flow.in_plane_m_s * flow.in_plane_m_s * disk.guess_pitch);

@@ -25,14 +25,27 @@ struct SectionCoefficients {
   double drag_per_angle = 0.0;  // [1/rad] d cd / d alpha
 };
 
-struct SectionPolar {
-  double zero_lift_angle_rad = 0.0;  // [rad] alpha_L0 from the camber line
-  SectionConstants constants;
+class SectionPolar {
+ public:
+  SectionPolar() : SectionPolar(0.0, SectionConstants{}) {}
+  // zero_lift_angle_rad: alpha_L0 [rad] from the camber line.
+  SectionPolar(double zero_lift_angle_rad, const SectionConstants& constants);
+
+  double zero_lift_angle_rad() const { return zero_lift_angle_rad_; }
+  const SectionConstants& constants() const { return constants_; }
 
   // Coefficients at angle of attack alpha [rad] (any value; pi-periodic beyond attached flow).
   SectionCoefficients at(double angle_of_attack_rad) const;
   // The same in terms of the incidence from zero lift, alpha - alpha_L0, within [-pi/2, pi/2].
   SectionCoefficients at_incidence(double incidence_rad) const;
+
+ private:
+  double zero_lift_angle_rad_;
+  SectionConstants constants_;
+  double stall_incidence_rad_;    // [rad] cl_max / lift slope
+  double stall_sin_squared_;      // [-] sin^2 of it
+  double deep_stall_drag_scale_;  // [-] cd_normal / cos^2(stall incidence)
+  double deep_stall_lift_slope_;  // [1/rad] d cl / d alpha from 45 to 90 deg incidence
 };
 
 // Zero-lift angle of a NACA four-digit section (for example "4412") from thin-airfoil theory:

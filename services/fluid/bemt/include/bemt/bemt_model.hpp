@@ -18,8 +18,9 @@ struct BemtSettings {
   int radial_stations = 20;        // [-] midpoint stations from hub to tip
   int azimuth_stations = 16;       // [-] midpoint stations around the disk
   int max_inflow_iterations = 40;  // [-] safeguarded Newton steps on the momentum balance
-  // [-] last Newton step relative to the rotor's reference speed (|Omega| R + |V|)
-  double inflow_tolerance = 1e-8;
+  // [-] last Newton step relative to the rotor's reference speed (|Omega| R + |V|): loads
+  // within about 1e-5 of the converged inflow's, usually after two blade-element passes
+  double inflow_tolerance = 1e-6;
   bool coaxial_interference = true;  // [-] lower rotors see their upper rotor's slipstream
   SectionConstants section;          // blade section constants (README.md)
 };
