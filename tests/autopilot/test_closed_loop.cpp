@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <vector>
 
 namespace {
@@ -61,8 +63,8 @@ struct Record {
   Eigen::Vector3d position, velocity;
 };
 
-std::vector<Record> fly(const flight::FlightPlan& plan, double duration_s, StateSample start = {}) {
-  const flight::Vehicle vehicle = autopilot_test::make_x8();
+std::vector<Record> fly(const flight::Vehicle& vehicle, const flight::FlightPlan& plan,
+                        double duration_s, StateSample start = {}) {
   Autopilot ap(autopilot::default_autopilot_config(), vehicle, plan, autopilot_test::test_plant(), dt_s);
   RigidBody body{vehicle, start};
   std::vector<Record> history;
@@ -87,7 +89,13 @@ double fitted_radius(const std::vector<Eigen::Vector2d>& points) {
   return std::sqrt(0.25 * (c(0) * c(0) + c(1) * c(1)) - c(2));
 }
 
-TEST(ClosedLoop, PapersTurnFliesACoordinatedCircleOfTheTheoreticalRadius) {
+// The X8 built in code, and the shipped vehicle file (its computed inertia and centre of mass).
+class ClosedLoopTurn : public ::testing::TestWithParam<bool> {};
+
+TEST_P(ClosedLoopTurn, PapersTurnFliesACoordinatedCircleOfTheTheoreticalRadius) {
+  const flight::Vehicle vehicle =
+      GetParam() ? flight::load_vehicle(std::string(FLIGHT_SOURCE_DIR) + "/vehicles/sd03.json")
+                 : autopilot_test::make_x8();
   flight::FlightPlan plan;
   plan.kind = flight::FlightPlan::Kind::turn;
   plan.target_speed_m_s = flight::kmh_to_ms(60.0);
@@ -95,7 +103,7 @@ TEST(ClosedLoop, PapersTurnFliesACoordinatedCircleOfTheTheoreticalRadius) {
   plan.bank_rad = flight::deg_to_rad(30.0);
   plan.turn_heading_rad = flight::deg_to_rad(90.0);
   plan.pitch_limit_rad = flight::deg_to_rad(15.0);
-  const std::vector<Record> h = fly(plan, 24.0);
+  const std::vector<Record> h = fly(vehicle, plan, 24.0);
 
   // Phases in order, each once.
   std::vector<std::uint32_t> phases{h.front().status.phase};
@@ -144,6 +152,9 @@ TEST(ClosedLoop, PapersTurnFliesACoordinatedCircleOfTheTheoreticalRadius) {
               turn_start, turn_end, flight::rad_to_deg(peak_roll), radius, theory, worst_sideslip, worst_altitude);
 }
 
+INSTANTIATE_TEST_SUITE_P(Vehicles, ClosedLoopTurn, ::testing::Values(false, true),
+                         [](const ::testing::TestParamInfo<bool>& p) { return p.param ? "Sd03File" : "CodeX8"; });
+
 TEST(ClosedLoop, HoverPlanReturnsToItsPointAfterAPush) {
   flight::FlightPlan plan;
   plan.kind = flight::FlightPlan::Kind::hover;
@@ -152,7 +163,7 @@ TEST(ClosedLoop, HoverPlanReturnsToItsPointAfterAPush) {
   start.position_m = Eigen::Vector3d(0.0, 10.0, 0.0);
   start.velocity_m_s = Eigen::Vector3d(1.0, 0.5, -1.0);
   start.angular_velocity_rad_s = Eigen::Vector3d(0.05, 0.05, -0.05);
-  const std::vector<Record> h = fly(plan, 40.0, start);
+  const std::vector<Record> h = fly(autopilot_test::make_x8(), plan, 40.0, start);
   const Record& last = h.back();
   EXPECT_LT((last.position - start.position_m).norm(), 0.05);
   EXPECT_LT(last.velocity.norm(), 0.01);

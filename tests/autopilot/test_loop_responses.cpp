@@ -3,10 +3,10 @@
 // closed loop of the linear model.
 //
 // Tolerance: the discrete loop holds each output for dt and integrates the error with the
-// backward rectangle, so its response differs from the continuous one by O(wn dt): expanding
-// z = exp(s dt), the loop behaves like the continuous one with a delay of about dt (the
-// hold's dt/2 plus the integral's dt/2), shifting the curve by ~dt, i.e. an amplitude error of
-// at most max|y'| dt <= 1.2 wn dt for these dampings. We allow 1.5 wn dt.
+// backward rectangle, so it behaves like the continuous loop with a small extra delay (half a
+// step from the hold, up to half a step from the integral's sampling), at most dt. A curve
+// delayed by dt differs from itself by at most max|y'| dt, and max|y'| <= 1.2 wn for these
+// dampings and beta <= 1. We allow 1.5 wn dt; measured: 0.33 (beta 0) to 0.53 (beta 1) wn dt.
 
 #include "test_support.hpp"
 
@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -85,6 +86,8 @@ TEST_P(EachDesignedLoop, StepResponseOnItsLinearPlantFollowsTheContinuousSecondO
       worst = std::max(worst, std::abs(y[k] - continuous.back()));
     }
     SCOPED_TRACE(loop.name + " beta " + std::to_string(beta));
+    std::printf("%s beta %.1f: max |discrete - continuous| = %.3g = %.2f wn dt\n", loop.name.c_str(),
+                beta, worst, worst / (wn * dt_s));
     EXPECT_LT(worst, 1.5 * wn * dt_s);
     EXPECT_NEAR(peak(y), peak(continuous), 1.5 * wn * dt_s);
     EXPECT_NEAR(y.back(), 1.0, 1e-3);  // the integrator removes the steady error
