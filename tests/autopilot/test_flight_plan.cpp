@@ -181,3 +181,24 @@ TEST(Autopilot, RefusesAPlanWithoutAPitchLimitAndATooFastLoop) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Autopilot, ShippedScenariosVehicleAndConfigBuildAnAutopilotThatStartsInTheRightPhase) {
+  const std::string root = FLIGHT_SOURCE_DIR;
+  const flight::Vehicle vehicle = flight::load_vehicle(root + "/vehicles/sd03.json");
+  const auto config = autopilot::load_autopilot_config(root + "/deploy/autopilot.json");
+  for (const auto& [file, phase] : {std::pair{"/scenarios/turn.json", 0u}, std::pair{"/scenarios/hover.json", 3u}}) {
+    const flight::Scenario scenario = flight::load_scenario(root + file);
+    Autopilot ap(config, vehicle, scenario.plan, autopilot_test::test_plant(), scenario.time_step_s,
+                 scenario.gravity_m_s2);
+    StateSample s;
+    s.position_m = scenario.initial_position_m;
+    const auto out = ap.update(s);
+    EXPECT_EQ(out.status.phase, phase) << file;
+    EXPECT_DOUBLE_EQ(out.status.target_altitude, scenario.initial_position_m.y()) << file;
+    for (double speed : out.rotor_speed_rad_s) EXPECT_NEAR(speed, autopilot_test::hover_speed_rad_s, 1.0) << file;
+  }
+}
+
+}  // namespace
