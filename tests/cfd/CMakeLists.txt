@@ -4,9 +4,10 @@ add_executable(cfd_numerics_tests
   exact_solutions.cpp
   flux_and_boundary_test.cpp
   exact_solutions_test.cpp
-  solver_verification_test.cpp)
+  solver_verification_test.cpp
+  sphere_potential_flow_test.cpp)
 target_link_libraries(cfd_numerics_tests PRIVATE fluid_cfd GTest::gtest_main)
-target_compile_definitions(cfd_numerics_tests PRIVATE CFD_BENCH_DIR="/work/shared/bench")
+target_compile_definitions(cfd_numerics_tests PRIVATE CFD_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 flight_warnings(cfd_numerics_tests)
 # Small meshes: one thread each (tests that compare thread counts set them themselves), so
 # that ctest -j2 runs two tests side by side without oversubscribing the cores.

@@ -1,0 +1,73 @@
+// Subsonic steady flow past a sphere: the surface pressure coefficient on the front half
+// against the analytic potential-flow value Cp = 1 - 9/4 sin^2(theta) (theta from the front
+// stagnation point), and the stagnation pressure against the isentropic compressible value.
+#include "cfd/gmsh_reader.hpp"
+#include "cfd/mesh_builder.hpp"
+#include "cfd/physics.hpp"
+#include "cfd/solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <numbers>
+
+namespace cfd {
+namespace {
+
+TEST(EulerSolver, SubsonicSphereFrontHalfPressureMatchesPotentialFlow) {
+  // Sphere of radius 0.5 in a far field of radius 5, about 10k tetrahedra, 0.1 on the body.
+  const PatchKinds kinds{{"body", BoundaryKind::slip_wall}, {"farfield", BoundaryKind::far_field}};
+  const Mesh mesh = build_mesh(mesh_geo_file(CFD_TEST_DIR "/sphere_far_field.geo", {{"h0", 0.1}}, kinds));
+  std::size_t body = mesh.patches.size();
+  for (std::size_t p = 0; p < mesh.patches.size(); ++p)
+    if (mesh.patches[p].name == "body") body = p;
+  ASSERT_LT(body, mesh.patches.size());
+
+  const double mach = 0.3;
+  SolverConfig config;
+  config.time_mode = TimeMode::steady;
+  config.cfl = 2.5;
+  Solver solver(mesh, config);
+  const Primitive stream = free_stream(mach, Vec3(1.0, 0.0, 0.0));
+  solver.set_free_stream(stream);
+  solver.set_state([&](const Vec3&) { return stream; });
+  const IterationReport report = solver.iterate_steady(1200, 1e-4);
+  // The smooth limiter lets the residual fall by about 3.3 orders, then it stalls.
+  EXPECT_LT(report.last_residual, 2e-3 * report.first_residual);
+
+  // Area-weighted Cp in 18-degree bands of theta, computed and analytic.
+  constexpr int bands = 5;  // the front half, theta < 90 degrees
+  std::array<double, bands> computed{}, analytic{}, area{};
+  double highest_cp = -10.0;
+  const Patch& patch = mesh.patches[body];
+  const double dynamic_pressure = 0.5 * mach * mach;  // rho = 1
+  for (Index f = patch.first_face; f < patch.first_face + patch.face_count; ++f) {
+    const Vec3 x = mesh.face_centroid[f];
+    const double theta = std::acos(-x.x() / x.norm());
+    const double cp = (solver.wall_pressure(f) - stream[4]) / dynamic_pressure;
+    highest_cp = std::max(highest_cp, cp);
+    const int band = static_cast<int>(theta / (std::numbers::pi / 10.0));
+    if (band >= bands) continue;
+    const double a = mesh.face_area_vector[f].norm();
+    computed[band] += a * cp;
+    analytic[band] += a * (1.0 - 2.25 * std::sin(theta) * std::sin(theta));
+    area[band] += a;
+  }
+  // Tolerance: Roe's dissipation at low Mach number and this coarse body mesh (h/R = 0.2)
+  // raise the front pressure (measured at most 0.15, at 45 degrees; 0.11 with h/R = 0.14, so
+  // it falls with h; Mach 0.3 compressibility adds about 3%). 0.2 is 9% of the Cp range 2.25;
+  // a wrong wall condition, free stream or flux misses by far more. Behind the equator the
+  // coarse Euler solution separates numerically, so the back half is not compared.
+  for (int band = 0; band < bands; ++band) {
+    const double cp = computed[band] / area[band], potential = analytic[band] / area[band];
+    std::printf("theta %4.0f-%3.0f deg: Cp %.3f, potential flow %.3f\n", band * 18.0, band * 18.0 + 18.0, cp, potential);
+    EXPECT_NEAR(cp, potential, 0.2) << "band " << band;
+  }
+  // Stagnation: the isentropic compressible value ((1 + 0.2 M^2)^3.5 - 1) / (0.7 M^2) = 1.023.
+  const double stagnation = (std::pow(1.0 + 0.2 * mach * mach, 3.5) - 1.0) / (0.7 * mach * mach);
+  EXPECT_NEAR(highest_cp, stagnation, 0.1);
+}
+
+}  // namespace
+}  // namespace cfd
