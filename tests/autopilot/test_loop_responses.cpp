@@ -136,6 +136,8 @@ TEST(AntiWindup, SaturatedIntegratorRecoversWithoutTheOvershootOfAPlainPid) {
   }
   const double unsaturated_overshoot =
       peak(simulate(loop, 1.0, 4.0)) - 1.0;  // the design's own overshoot (closed-loop zero)
+  std::printf("anti-windup: overshoot plain %.3f, conditional integration %.3f, unsaturated design %.3f\n",
+              peak(plain) - 1.0, peak(guarded) - 1.0, unsaturated_overshoot);
   EXPECT_GT(peak(plain) - 1.0, 2.0 * unsaturated_overshoot);  // windup overshoots badly
   EXPECT_LE(peak(guarded) - 1.0, unsaturated_overshoot);      // anti-windup does not
   EXPECT_NEAR(guarded.back(), 1.0, 1e-3);

@@ -5,7 +5,8 @@
 //   forward speed   --PID-> target pitch (|pitch| <= plan.pitch_limit_rad)
 //   roll, pitch, yaw --P--> target Euler rates --(kinematics)--> target body rates
 //   body rates x, z, y --PID-->  aileron, elevator, rudder
-//   (hover plan: horizontal position --P--> target velocity --PID--> target pitch and roll)
+//   (hover plan: horizontal position --P--> target velocity --PID--> target pitch and roll,
+//    both limited to plan.pitch_limit_rad)
 //
 // then the X8 mixer. Yaw in a turn: a banked multirotor's velocity turns at the
 // coordinated rate psi' = -g tan(roll) / v (positive roll turns towards +z, which is
