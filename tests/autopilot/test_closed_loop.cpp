@@ -28,10 +28,11 @@ constexpr double drag_area_m2 = 0.5;  // [m^2] Cd * A of the fuselage, every dir
 struct RigidBody {
   const flight::Vehicle& vehicle;
   StateSample state;
+  double model_error = 1.0;  // [-] true rotor thrust and torque over the design model's
 
   void step(const std::array<double, 8>& speeds) {
-    const double c_t = autopilot_test::hover_thrust_N / std::pow(autopilot_test::hover_speed_rad_s, 2);
-    const double c_q = autopilot_test::hover_torque_Nm / std::pow(autopilot_test::hover_speed_rad_s, 2);
+    const double c_t = model_error * autopilot_test::hover_thrust_N / std::pow(autopilot_test::hover_speed_rad_s, 2);
+    const double c_q = model_error * autopilot_test::hover_torque_Nm / std::pow(autopilot_test::hover_speed_rad_s, 2);
     Eigen::Vector3d force_body = Eigen::Vector3d::Zero(), moment_body = Eigen::Vector3d::Zero();
     for (std::size_t i = 0; i < 8; ++i) {
       const flight::Rotor& r = vehicle.rotors[i];
@@ -64,9 +65,9 @@ struct Record {
 };
 
 std::vector<Record> fly(const flight::Vehicle& vehicle, const flight::FlightPlan& plan,
-                        double duration_s, StateSample start = {}) {
+                        double duration_s, StateSample start = {}, double model_error = 1.0) {
   Autopilot ap(autopilot::default_autopilot_config(), vehicle, plan, autopilot_test::test_plant(), dt_s);
-  RigidBody body{vehicle, start};
+  RigidBody body{vehicle, start, model_error};
   std::vector<Record> history;
   const auto steps = static_cast<int>(duration_s / dt_s);
   for (int k = 0; k < steps; ++k) {
@@ -89,13 +90,21 @@ double fitted_radius(const std::vector<Eigen::Vector2d>& points) {
   return std::sqrt(0.25 * (c(0) * c(0) + c(1) * c(1)) - c(2));
 }
 
-// The X8 built in code, and the shipped vehicle file (its computed inertia and centre of mass).
-class ClosedLoopTurn : public ::testing::TestWithParam<bool> {};
+// The X8 built in code, the shipped vehicle file (its computed inertia and centre of mass),
+// and the code X8 whose rotors are 15 % weaker than the design model (the integrators must
+// find the real hover speed and trim).
+struct TurnCase {
+  const char* name;
+  bool vehicle_file;
+  double model_error;
+};
+
+class ClosedLoopTurn : public ::testing::TestWithParam<TurnCase> {};
 
 TEST_P(ClosedLoopTurn, PapersTurnFliesACoordinatedCircleOfTheTheoreticalRadius) {
   const flight::Vehicle vehicle =
-      GetParam() ? flight::load_vehicle(std::string(FLIGHT_SOURCE_DIR) + "/vehicles/sd03.json")
-                 : autopilot_test::make_x8();
+      GetParam().vehicle_file ? flight::load_vehicle(std::string(FLIGHT_SOURCE_DIR) + "/vehicles/sd03.json")
+                              : autopilot_test::make_x8();
   flight::FlightPlan plan;
   plan.kind = flight::FlightPlan::Kind::turn;
   plan.target_speed_m_s = flight::kmh_to_ms(60.0);
@@ -103,7 +112,7 @@ TEST_P(ClosedLoopTurn, PapersTurnFliesACoordinatedCircleOfTheTheoreticalRadius) 
   plan.bank_rad = flight::deg_to_rad(30.0);
   plan.turn_heading_rad = flight::deg_to_rad(90.0);
   plan.pitch_limit_rad = flight::deg_to_rad(15.0);
-  const std::vector<Record> h = fly(vehicle, plan, 24.0);
+  const std::vector<Record> h = fly(vehicle, plan, 24.0, {}, GetParam().model_error);
 
   // Phases in order, each once.
   std::vector<std::uint32_t> phases{h.front().status.phase};
@@ -147,13 +156,15 @@ TEST_P(ClosedLoopTurn, PapersTurnFliesACoordinatedCircleOfTheTheoreticalRadius) 
   EXPECT_GE(std::abs(last.status.heading_change), plan.turn_heading_rad);
   EXPECT_NEAR(last.status.forward_speed, plan.target_speed_m_s, plan.speed_tolerance_m_s);
   EXPECT_LT(std::abs(last.status.target_rates[1]), 0.02);
-  std::printf("turn: target speed at %.2f s, turn ends %.2f s, peak roll %.2f deg, radius %.2f m vs %.2f m, "
+  std::printf("%s turn: target speed at %.2f s, turn ends %.2f s, peak roll %.2f deg, radius %.4f m vs %.4f m, "
               "sideslip %.3f m/s, altitude %.3f m\n",
-              turn_start, turn_end, flight::rad_to_deg(peak_roll), radius, theory, worst_sideslip, worst_altitude);
+              GetParam().name, turn_start, turn_end, flight::rad_to_deg(peak_roll), radius, theory, worst_sideslip, worst_altitude);
 }
 
-INSTANTIATE_TEST_SUITE_P(Vehicles, ClosedLoopTurn, ::testing::Values(false, true),
-                         [](const ::testing::TestParamInfo<bool>& p) { return p.param ? "Sd03File" : "CodeX8"; });
+INSTANTIATE_TEST_SUITE_P(Vehicles, ClosedLoopTurn,
+                         ::testing::Values(TurnCase{"CodeX8", false, 1.0}, TurnCase{"Sd03File", true, 1.0},
+                                           TurnCase{"WeakerRotorsThanDesigned", false, 0.85}),
+                         [](const ::testing::TestParamInfo<TurnCase>& p) { return p.param.name; });
 
 TEST(ClosedLoop, HoverPlanReturnsToItsPointAfterAPush) {
   flight::FlightPlan plan;
