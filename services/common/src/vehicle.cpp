@@ -308,6 +308,12 @@ void require_rotor_order(const ConfigNode& file, const std::vector<Rotor>& rotor
 }  // namespace
 
 Vehicle load_vehicle(const std::string& path) {
+  return load_vehicle(path, RotorCountRule::exactly_eight);
+}
+
+Vehicle load_vehicle(const std::string& path, RotorCountRule rotor_count_rule) {
+  const std::size_t min_rotor_count =
+      rotor_count_rule == RotorCountRule::exactly_eight ? std::size_t{rotor_count} : 1;
   ConfigNode file = ConfigNode::load_file(path);
   Vehicle v;
   v.source_file = path;
@@ -319,7 +325,7 @@ Vehicle load_vehicle(const std::string& path) {
     v.airframe.push_back(read_solid(solid));
   v.fuselage_drag = read_fuselage_drag(file.object("fuselage_drag"));
   v.propellers = read_propellers(file.object("propellers"));
-  for (ConfigNode& rotor : file.objects("rotors", rotor_count, rotor_count))
+  for (ConfigNode& rotor : file.objects("rotors", min_rotor_count, rotor_count))
     v.rotors.push_back(read_rotor(rotor, v.propellers));
   require_rotor_order(file, v.rotors);
   file.finish();

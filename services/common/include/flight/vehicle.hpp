@@ -87,4 +87,10 @@ MassProperties compute_mass_properties(const std::vector<Solid>& solids, double 
 // Reads and validates a vehicle file; throws ConfigError naming file, key and expectation.
 Vehicle load_vehicle(const std::string& path);
 
+// How many rotors a vehicle file may have. A flight needs all eight (the RotorCommand order of
+// idl/flight.idl); rig and mesh uses accept 1..8 (an isolated rotor is a valid vehicle there),
+// still in that order (rotor i = 2 unit + level).
+enum class RotorCountRule { exactly_eight, one_to_eight };
+Vehicle load_vehicle(const std::string& path, RotorCountRule rotor_count_rule);
+
 }  // namespace flight

@@ -1,0 +1,107 @@
+// The flight_mesh command: it refuses bad vehicle files with a clear message and exit status
+// 2, and its per-zone files and report agree with what cfd::read_gmsh reads back.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "cfd/gmsh_reader.hpp"
+#include "cfd/vehicle_geometry.hpp"
+#include "flight/vehicle.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ToolRun {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+ToolRun run_tool(const std::string& arguments) {
+  const std::string command = std::string(FLIGHT_MESH_TOOL) + " " + arguments + " 2>&1";
+  ToolRun run;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  char buffer[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) run.output.append(buffer, n);
+  const int status = ::pclose(pipe);
+  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+fs::path scratch_dir(const std::string& stem) {
+  const fs::path dir = fs::temp_directory_path() / (stem + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(MeshTool, RefusesAVehicleFileWithABadKeyNamingFileAndKey) {
+  const fs::path dir = scratch_dir("flight_mesh_bad");
+  std::ifstream in(FLIGHT_SOURCE_DIR "/vehicles/isolated_rotor.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string json = text.str();
+  const std::string good = "\"section\": \"4412\"";
+  ASSERT_NE(json.find(good), std::string::npos);
+  json.replace(json.find(good), good.size(), "\"section\": \"44x2\"");
+  const fs::path bad = dir / "bad_vehicle.json";
+  std::ofstream(bad) << json;
+  const ToolRun run = run_tool("--vehicle " + bad.string() + " --output " + (dir / "out").string());
+  EXPECT_EQ(run.status, 2) << run.output;
+  EXPECT_NE(run.output.find("bad vehicle file"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("bad_vehicle.json"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("section"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(dir / "out" / "fuselage_zone.msh"));
+  fs::remove_all(dir);
+}
+
+TEST(MeshTool, RefusesAnUnknownPreset) {
+  const ToolRun run = run_tool(std::string("--vehicle ") + FLIGHT_SOURCE_DIR "/vehicles/isolated_rotor.json --preset huge --output /tmp/unused");
+  EXPECT_EQ(run.status, 2) << run.output;
+  EXPECT_NE(run.output.find("coarse, medium, paper"), std::string::npos) << run.output;
+}
+
+// Reads "<zone> <tetrahedra> ..." lines of mesh_report.txt.
+std::map<std::string, long long> report_cells(const fs::path& report) {
+  std::map<std::string, long long> cells;
+  std::ifstream in(report);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    std::string zone;
+    long long tets = 0;
+    fields >> zone >> tets;
+    cells[zone] = tets;
+  }
+  return cells;
+}
+
+TEST(MeshTool, IsolatedRotorGivesOneMeshPerZoneWithTheReportedCellCounts) {
+  const fs::path dir = scratch_dir("flight_mesh_isolated");
+  const std::string vehicle_path = FLIGHT_SOURCE_DIR "/vehicles/isolated_rotor.json";
+  const ToolRun run = run_tool("--vehicle " + vehicle_path + " --preset coarse --output " + dir.string() + " --no-mass-properties");
+  ASSERT_EQ(run.status, 0) << run.output;
+  const auto cells = report_cells(dir / "mesh_report.txt");
+  ASSERT_EQ(cells.size(), 2u) << run.output;
+  const flight::Vehicle vehicle = flight::load_vehicle(vehicle_path, flight::RotorCountRule::one_to_eight);
+  for (const std::string& zone : cfd::zone_names(vehicle)) {
+    const cfd::Mesh mesh = cfd::read_gmsh((dir / (zone + ".msh")).string(), cfd::vehicle_patch_kinds(vehicle));
+    ASSERT_EQ(mesh.zones.size(), 1u);
+    EXPECT_EQ(mesh.zones[0].name, zone);
+    EXPECT_EQ(mesh.cell_count(), cells.at(zone)) << zone;
+    EXPECT_NE(run.output.find(zone), std::string::npos) << run.output;
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace

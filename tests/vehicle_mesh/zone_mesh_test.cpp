@@ -1,0 +1,197 @@
+// Zones meshed by cfd::mesh_zone and read back with cfd::read_gmsh into a cfd::Mesh (the
+// builder refuses non-positive volumes and open cells). One geometry per test (process).
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "cfd/mesh.hpp"
+#include "cfd/vehicle_geometry.hpp"
+#include "flight/vehicle.hpp"
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+const char* const isolated_rotor_path = FLIGHT_SOURCE_DIR "/vehicles/isolated_rotor.json";
+const char* const sd03_path = FLIGHT_SOURCE_DIR "/vehicles/sd03.json";
+
+flight::Vehicle any_rotor_count(const char* path) {
+  return flight::load_vehicle(path, flight::RotorCountRule::one_to_eight);
+}
+
+std::string scratch_msh(const std::string& stem) {
+  return (std::filesystem::temp_directory_path() /
+          (stem + "_" + std::to_string(::getpid()) + ".msh"))
+      .string();
+}
+
+// Meshes one zone with the coarse preset, reads it back, removes the file.
+cfd::Mesh coarse_zone_mesh(const flight::Vehicle& vehicle, const std::string& zone) {
+  const std::string path = scratch_msh(zone);
+  const cfd::ZoneMeshReport report = cfd::mesh_zone(vehicle, cfd::mesh_preset("coarse"), zone, path);
+  cfd::Mesh mesh = cfd::read_gmsh(path, cfd::vehicle_patch_kinds(vehicle));
+  std::filesystem::remove(path);
+  EXPECT_EQ(mesh.cell_count(), report.tetrahedra);
+  return mesh;
+}
+
+const cfd::Patch* find_patch(const cfd::Mesh& mesh, const std::string& name) {
+  for (const cfd::Patch& p : mesh.patches)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+double patch_area_m2(const cfd::Mesh& mesh, const std::string& name) {
+  const cfd::Patch* patch = find_patch(mesh, name);
+  if (patch == nullptr) return 0.0;
+  double area = 0.0;
+  for (cfd::Index f = patch->first_face; f < patch->first_face + patch->face_count; ++f)
+    area += mesh.face_area_vector[f].norm();
+  return area;
+}
+
+double total_volume_m3(const cfd::Mesh& mesh) {
+  double volume = 0.0;
+  for (const double v : mesh.cell_volume) volume += v;
+  return volume;
+}
+
+// Sum over the closed boundary of the outward area vectors: zero for a closed domain.
+Eigen::Vector3d boundary_area_sum(const cfd::Mesh& mesh) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (cfd::Index f = mesh.interior_face_count; f < mesh.face_count(); ++f) sum += mesh.face_area_vector[f];
+  return sum;
+}
+
+TEST(IsolatedRotorZone, MeshesIntoAValidMeshWithBladesHubAndInterface) {
+  const flight::Vehicle vehicle = any_rotor_count(isolated_rotor_path);
+  const cfd::Mesh mesh = coarse_zone_mesh(vehicle, "rotor_0");
+  ASSERT_EQ(mesh.zones.size(), 1u);
+  EXPECT_EQ(mesh.zones[0].name, "rotor_0");
+  for (const double v : mesh.cell_volume) ASSERT_GT(v, 0.0);
+  ASSERT_NE(find_patch(mesh, "blades_0"), nullptr);
+  ASSERT_NE(find_patch(mesh, "hub_0"), nullptr);
+  ASSERT_NE(find_patch(mesh, "interface_rotor_0"), nullptr);
+  EXPECT_EQ(find_patch(mesh, "interface_rotor_0")->kind, cfd::BoundaryKind::interface);
+  EXPECT_EQ(find_patch(mesh, "blades_0")->kind, cfd::BoundaryKind::slip_wall);
+  EXPECT_LT(boundary_area_sum(mesh).norm(), 1e-9);
+
+  // The interface is the zone cylinder's lateral surface and two annular caps.
+  const flight::Propeller& prop = vehicle.propellers.front();
+  const double zone_radius_m = cfd::GeometryOptions{}.zone_radius_factor * prop.radius_m;
+  const double height_m = cfd::GeometryOptions{}.zone_height_m;
+  const double interface_m2 = 2 * pi * zone_radius_m * height_m +
+                              2 * pi * (zone_radius_m * zone_radius_m - prop.hub_radius_m * prop.hub_radius_m);
+  EXPECT_NEAR(patch_area_m2(mesh, "interface_rotor_0"), interface_m2, 0.01 * interface_m2);
+
+  // Blade wetted area: span x mean chord x the section's perimeter (a little over two chords)
+  // per blade, plus the strip near the root that the curved hub surface leaves exposed inside
+  // the hub radius (a chord point at offset u from the pitch axis meets the hub at
+  // sqrt(rh^2 - u^2)), plus the tip face.
+  const double span_m = prop.radius_m - prop.hub_radius_m;
+  const double mean_chord_m = 0.5 * (prop.root_chord_m + prop.tip_chord_m);
+  const auto section = cfd::naca_section_polygon(cfd::parse_naca_four_digit(prop.section), 400);
+  double perimeter = 0.0;  // [chord]
+  for (std::size_t k = 0; k < section.size(); ++k) perimeter += (section[(k + 1) % section.size()] - section[k]).norm();
+  const double root_pitch_rad = (prop.collective_deg + prop.root_twist_deg) * pi / 180.0;
+  double root_strip_m2 = 0.0;
+  const int steps = 1000;
+  for (int k = 0; k < steps; ++k) {
+    const double x = (k + 0.5) / steps;
+    const double u = (x - 0.25) * prop.root_chord_m * std::cos(root_pitch_rad);
+    const double rh = prop.hub_radius_m;
+    root_strip_m2 += 2.0 * (rh - std::sqrt(rh * rh - u * u)) * prop.root_chord_m / steps;
+  }
+  const double tip_m2 = 0.685 * 0.12 * prop.tip_chord_m * prop.tip_chord_m;
+  const double blades_m2 = prop.blade_count * (perimeter * span_m * mean_chord_m + root_strip_m2 + tip_m2);
+  EXPECT_GT(perimeter, 2.0);
+  EXPECT_NEAR(patch_area_m2(mesh, "blades_0"), blades_m2, 0.02 * blades_m2);
+  // And roughly span x chord x 2 per blade.
+  EXPECT_NEAR(patch_area_m2(mesh, "blades_0"), prop.blade_count * 2.0 * span_m * mean_chord_m,
+              0.1 * prop.blade_count * 2.0 * span_m * mean_chord_m);
+
+  // Fluid volume: zone cylinder minus hub column minus blades (section area 0.685 t c^2,
+  // c linear along the span).
+  const double t = 0.12;
+  const double c0 = prop.root_chord_m, c1 = prop.tip_chord_m;
+  const double blade_m3 = 0.685 * t * span_m * (c0 * c0 + c0 * c1 + c1 * c1) / 3.0;
+  const double fluid_m3 = pi * height_m * (zone_radius_m * zone_radius_m - prop.hub_radius_m * prop.hub_radius_m) -
+                          prop.blade_count * blade_m3;
+  EXPECT_NEAR(total_volume_m3(mesh), fluid_m3, 0.005 * fluid_m3);
+}
+
+TEST(IsolatedRotorFuselageZone, IsTheFarFieldSphereMinusTheRotorZone) {
+  const flight::Vehicle vehicle = any_rotor_count(isolated_rotor_path);
+  const cfd::Mesh mesh = coarse_zone_mesh(vehicle, "fuselage_zone");
+  ASSERT_EQ(mesh.zones.size(), 1u);
+  EXPECT_EQ(mesh.zones[0].name, "fuselage_zone");
+  ASSERT_NE(find_patch(mesh, "farfield"), nullptr);
+  EXPECT_EQ(find_patch(mesh, "farfield")->kind, cfd::BoundaryKind::far_field);
+  ASSERT_NE(find_patch(mesh, "interface_rotor_0"), nullptr);
+  ASSERT_NE(find_patch(mesh, "hub_0"), nullptr);  // the hub column's ends
+  EXPECT_EQ(find_patch(mesh, "fuselage"), nullptr);  // no airframe outside the rotor zone
+  EXPECT_LT(boundary_area_sum(mesh).norm(), 1e-7);
+
+  const cfd::GeometryOptions options;
+  const flight::Propeller& prop = vehicle.propellers.front();
+  const double zone_radius_m = options.zone_radius_factor * prop.radius_m;
+  const double far_m = 0.5 * options.farfield_diameter_per_length * vehicle.reference_length_m;
+  EXPECT_NEAR(patch_area_m2(mesh, "hub_0"), 2 * pi * prop.hub_radius_m * prop.hub_radius_m, 0.04 * 0.0628);
+  const double interface_m2 = 2 * pi * zone_radius_m * options.zone_height_m +
+                              2 * pi * (zone_radius_m * zone_radius_m - prop.hub_radius_m * prop.hub_radius_m);
+  EXPECT_NEAR(patch_area_m2(mesh, "interface_rotor_0"), interface_m2, 0.01 * interface_m2);
+  // Far field: a polyhedron inscribed in the sphere, a little smaller than 4 pi R^2.
+  const double sphere_m2 = 4 * pi * far_m * far_m;
+  EXPECT_LT(patch_area_m2(mesh, "farfield"), sphere_m2);
+  EXPECT_GT(patch_area_m2(mesh, "farfield"), 0.97 * sphere_m2);
+}
+
+TEST(Sd03LowerRotorZone, TouchesItsUpperPartnerAtTheCommonPlane) {
+  const flight::Vehicle vehicle = flight::load_vehicle(sd03_path);
+  const cfd::Mesh mesh = coarse_zone_mesh(vehicle, "rotor_1");
+  ASSERT_NE(find_patch(mesh, "blades_1"), nullptr);
+  ASSERT_NE(find_patch(mesh, "interface_rotor_1"), nullptr);
+  ASSERT_NE(find_patch(mesh, "interface_rotor_1_rotor_0"), nullptr);
+  const flight::Propeller& prop = vehicle.propellers.front();
+  const double zone_radius_m = cfd::GeometryOptions{}.zone_radius_factor * prop.radius_m;
+  const double common_m2 = pi * (zone_radius_m * zone_radius_m - prop.hub_radius_m * prop.hub_radius_m);
+  EXPECT_NEAR(patch_area_m2(mesh, "interface_rotor_1_rotor_0"), common_m2, 0.01 * common_m2);
+  // The common plane lies halfway between the hubs (body frame: origin at the centre of mass).
+  const cfd::Patch& common = *find_patch(mesh, "interface_rotor_1_rotor_0");
+  const double plane_y_m = 0.5 * (vehicle.rotor_position_body(0).y() + vehicle.rotor_position_body(1).y());
+  for (cfd::Index f = common.first_face; f < common.first_face + common.face_count; ++f)
+    ASSERT_NEAR(mesh.face_centroid[f].y(), plane_y_m, 1e-6);
+}
+
+TEST(RotorZones, OverlappingZonesOfDifferentUnitsAreRefused) {
+  flight::Vehicle vehicle = flight::load_vehicle(sd03_path);
+  vehicle.rotors[2].position_m = vehicle.rotors[0].position_m + Eigen::Vector3d(1.0, 0.0, 0.0);
+  try {
+    cfd::rotor_zones(vehicle, cfd::GeometryOptions{});
+    FAIL() << "overlapping zones were accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("FR_upper"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("may overlap"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RotorZones, CoaxialPairsEndAtTheirCommonPlaneAndOthersAtHalfTheZoneHeight) {
+  const flight::Vehicle vehicle = flight::load_vehicle(sd03_path);
+  const auto zones = cfd::rotor_zones(vehicle, cfd::GeometryOptions{});
+  ASSERT_EQ(zones.size(), 8u);
+  for (std::size_t unit = 0; unit < 4; ++unit) {
+    const cfd::RotorZone& upper = zones[2 * unit];
+    const cfd::RotorZone& lower = zones[2 * unit + 1];
+    EXPECT_EQ(upper.partner_below, static_cast<int>(2 * unit + 1));
+    EXPECT_EQ(lower.partner_above, static_cast<int>(2 * unit));
+    EXPECT_NEAR((upper.hub_m + upper.lower_m * upper.axis - (lower.hub_m + lower.upper_m * lower.axis)).norm(), 0.0, 1e-12);
+    EXPECT_DOUBLE_EQ(upper.upper_m, 0.15);
+    EXPECT_DOUBLE_EQ(lower.lower_m, -0.15);
+  }
+}
+
+}  // namespace
