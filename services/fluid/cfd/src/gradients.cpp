@@ -81,6 +81,21 @@ namespace {
 // Gradient of one cell and the range of its neighbours' values, then the limiter, one
 // variable at a time (few live values: no register spills; the stencil stays in L1).
 // Templated on the limiter so that its choice is made once per loop.
+// Every psi here, clipped to 1, is a non-increasing function of |increment| for a fixed allowed
+// increment (for Venkatakrishnan's too: psi < 1 only where |increment| > |allowed| / 2, and it
+// decreases there). The allowed increment takes only two values per variable, highest - w_c
+// for faces with a positive increment and lowest - w_c for the others. So the minimum over the
+// faces is reached at the largest positive and the most negative increment: two min/max
+// reductions and two evaluations of psi per variable, no face-by-face division.
+template <LimiterKind kind>
+inline double limiter_of_variable(double above, double below, double largest_increment,
+                                  double smallest_increment, double eps2) {
+  double phi = 1.0;
+  if (largest_increment > 0.0) phi = std::min(phi, limiter_factor(kind, above, largest_increment, eps2));
+  if (smallest_increment < 0.0) phi = std::min(phi, limiter_factor(kind, below, smallest_increment, eps2));
+  return phi;
+}
+
 template <LimiterKind kind>
 inline void limited_gradient_of_cell(Index c, const CellStencil& stencil, const Primitive* cell_w,
                                      const Primitive* boundary_w, double eps2, Primitive* entry_state) {
@@ -88,48 +103,47 @@ inline void limited_gradient_of_cell(Index c, const CellStencil& stencil, const 
   const Index* other = stencil.other.data();
   const Vec3* weight = stencil.least_squares_weight.data();
   const Vec3* to_face = stencil.to_face.data();
+  std::array<double, variable_count> gx, gy, gz, phi;
+  std::array<double, variable_count> above, below, largest, smallest;
   for (int k = 0; k < variable_count; ++k) {
     const double wc = cell_w[c][k];
-    double gx = 0.0, gy = 0.0, gz = 0.0, lowest = wc, highest = wc;
+    double sx = 0.0, sy = 0.0, sz = 0.0, lowest = wc, highest = wc;
     for (Index e = begin; e < end; ++e) {
       const Index o = other[e];
       const double wn = o >= 0 ? cell_w[o][k] : boundary_w[CellStencil::boundary_slot_of(o)][k];
       const double difference = wn - wc;
-      gx += weight[e].x() * difference;
-      gy += weight[e].y() * difference;
-      gz += weight[e].z() * difference;
+      sx += weight[e].x() * difference;
+      sy += weight[e].y() * difference;
+      sz += weight[e].z() * difference;
       lowest = std::min(lowest, wn);
       highest = std::max(highest, wn);
     }
-    double phi = 1.0;
+    gx[k] = sx;
+    gy[k] = sy;
+    gz[k] = sz;
+    above[k] = highest - wc;
+    below[k] = lowest - wc;
+    double up = 0.0, down = 0.0;
     if constexpr (kind != LimiterKind::none) {
-      // Barth-Jespersen and van_albada_smooth: psi is non-decreasing in y = allowed / increment,
-      // so min_f psi(y_f) = psi(min_f y_f); the smallest ratio is found by cross-multiplying
-      // (allowed and increment share their sign), which leaves one division per variable.
-      // Venkatakrishnan's psi also depends on eps and is evaluated per face.
-      double best_allowed = 1.0, best_increment = 0.0;  // y = +infinity: no limiting yet
       for (Index e = begin; e < end; ++e) {
-        const double increment = gx * to_face[e].x() + gy * to_face[e].y() + gz * to_face[e].z();
-        const double allowed = (increment > 0.0 ? highest : lowest) - wc;
-        if constexpr (kind == LimiterKind::venkatakrishnan) {
-          if (increment != 0.0) phi = std::min(phi, limiter_factor(kind, allowed, increment, eps2));
-        } else {
-          // Selects, not branches: which face limits is data-dependent.
-          const bool smaller =
-              increment != 0.0 && std::abs(allowed * best_increment) <= std::abs(best_allowed * increment);
-          best_allowed = smaller ? allowed : best_allowed;
-          best_increment = smaller ? increment : best_increment;
-        }
+        const double increment = sx * to_face[e].x() + sy * to_face[e].y() + sz * to_face[e].z();
+        up = std::max(up, increment);
+        down = std::min(down, increment);
       }
-      if constexpr (kind != LimiterKind::venkatakrishnan)
-        if (best_increment != 0.0) phi = limiter_factor(kind, best_allowed, best_increment, 0.0);
     }
-    // MUSCL: the cell value plus the limited gradient to each face centroid.
-    gx *= phi;
-    gy *= phi;
-    gz *= phi;
+    largest[k] = up;
+    smallest[k] = down;
+  }
+  // The divisions of the five variables are independent and overlap in the pipeline.
+  for (int k = 0; k < variable_count; ++k)
+    phi[k] = kind == LimiterKind::none ? 1.0
+                                       : limiter_of_variable<kind>(above[k], below[k], largest[k], smallest[k], eps2);
+  // MUSCL: the cell value plus the limited gradient to each face centroid.
+  for (int k = 0; k < variable_count; ++k) {
+    const double wc = cell_w[c][k];
+    const double sx = phi[k] * gx[k], sy = phi[k] * gy[k], sz = phi[k] * gz[k];
     for (Index e = begin; e < end; ++e)
-      entry_state[e][k] = wc + gx * to_face[e].x() + gy * to_face[e].y() + gz * to_face[e].z();
+      entry_state[e][k] = wc + sx * to_face[e].x() + sy * to_face[e].y() + sz * to_face[e].z();
   }
 }
 
