@@ -87,15 +87,31 @@ TEST(Lockstep, SilentRoleStopsTheFlightAfterItsTimeout) {
   auto p = bus::make_participant(inproc(15));
   bus::Writer<msg::RotorCommand> out(*p, bus::QosProfile::step_stream);
   bus::StepReader<msg::RotorCommand> in(*p, "autopilot", short_timeouts());
-  const std::string e = error_of([&] { in.wait_for(0); });
+  out.write(command(0));
+  in.wait_for(0);
+  const std::string e = error_of([&] { in.wait_for(1); });
   EXPECT_NE(e.find("the autopilot role fell silent"), std::string::npos) << e;
   EXPECT_NE(e.find("300 ms"), std::string::npos) << e;
+}
+
+TEST(Lockstep, FirstStepAlsoWaitsForTheSlowestRoleToJoin) {
+  auto p = bus::make_participant(inproc(18));
+  bus::Writer<msg::RotorCommand> out(*p, bus::QosProfile::step_stream);
+  bus::StepReader<msg::RotorCommand> in(*p, "autopilot", short_timeouts());
+  const std::string e = error_of([&] { in.wait_for(0); });
+  EXPECT_NE(e.find("600 ms"), std::string::npos) << "match + step timeouts: " << e;
 }
 
 TEST(Lockstep, VanishedRoleIsNamed) {
   auto p = bus::make_participant(inproc(16));
   bus::StepReader<msg::BodyLoads> in(*p, "fluid", short_timeouts());
-  const std::string e = error_of([&] { in.wait_for(0); });
+  {
+    bus::Writer<msg::BodyLoads> out(*p, bus::QosProfile::step_stream);
+    msg::BodyLoads l;
+    out.write(l);
+    in.wait_for(0);
+  }
+  const std::string e = error_of([&] { in.wait_for(1); });
   EXPECT_NE(e.find("the fluid role left"), std::string::npos) << e;
 }
 

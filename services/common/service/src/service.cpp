@@ -56,6 +56,11 @@ void add_service_flags(CLI::App& app, ServiceOptions& o) {
          [&o](double s) { o.timeouts.step = std::chrono::milliseconds(static_cast<long>(s * 1000)); },
          "seconds a role may take for one step before the flight stops (default 10)")
       ->check(CLI::PositiveNumber);
+  app.add_option_function<int>(
+         "--spin-us",
+         [&o](int us) { o.timeouts.spin = std::chrono::microseconds(us); },
+         "microseconds to poll for a step's input before blocking (default 200)")
+      ->check(CLI::Range(0, 100000));
   app.add_option("--stats", o.stats_path, "write this service's wall-clock statistics (JSON) here");
 }
 

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace flight::bus {
@@ -23,6 +24,10 @@ class LockstepError : public std::runtime_error {
 struct RoleTimeouts {
   std::chrono::milliseconds match{std::chrono::seconds(30)};  // all roles present at start
   std::chrono::milliseconds step{std::chrono::seconds(10)};   // one step's input from a role
+  // Poll for the next step this long before blocking: a blocked reader costs a wake-up of
+  // tens of microseconds per hop, three hops a step; a short poll saves it when the peers
+  // answer fast (bemt) and costs nothing measurable when they are slow (CFD).
+  std::chrono::microseconds spin{200};
 };
 
 // What a service waits for before the first step: each entry is a reader or writer and the
@@ -49,7 +54,11 @@ class StepReader {
   // Returns the message of step `expected`, waiting for it.
   T wait_for(std::uint64_t expected) {
     using clock = std::chrono::steady_clock;
-    const auto deadline = clock::now() + timeouts_.step;
+    const auto start = clock::now();
+    // The first step may wait for the slowest role to join as well.
+    const auto limit = previous_ ? timeouts_.step : timeouts_.match + timeouts_.step;
+    const auto deadline = start + limit;
+    const auto spin_end = start + timeouts_.spin;
     for (;;) {
       while (auto message = reader_.take()) {
         if (previous_ && *message == *previous_) continue;  // exact duplicate: ignore
@@ -61,17 +70,25 @@ class StepReader {
                                         : " (out of order or repeated with other content)"));
         }
         previous_ = *message;
+        producer_seen_ = true;
         return *message;
       }
-      if (reader_.matched_writers() == 0)
+      const auto now = clock::now();
+      if (now < spin_end) {
+        std::this_thread::yield();
+        continue;
+      }
+      if (reader_.matched_writers() > 0)
+        producer_seen_ = true;
+      else if (producer_seen_)
         throw LockstepError("the " + role_ + " role left: no " + std::string(topic()) +
                             " writer is matched any more (waiting for step " +
                             std::to_string(expected) + ")");
-      const auto now = clock::now();
       if (now >= deadline)
         throw LockstepError("the " + role_ + " role fell silent: no " + std::string(topic()) +
                             " for step " + std::to_string(expected) + " within " +
-                            std::to_string(timeouts_.step.count()) + " ms");
+                            std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(limit).count()) +
+                            " ms");
       // Short slices so that a vanished producer is noticed without waiting the full timeout.
       reader_.wait_for_data(std::min<clock::duration>(deadline - now, std::chrono::milliseconds(100)));
     }
@@ -85,6 +102,7 @@ class StepReader {
   std::string role_;
   RoleTimeouts timeouts_;
   std::optional<T> previous_;
+  bool producer_seen_ = false;  // a producer that was never matched has not "left"
 };
 
 }  // namespace flight::bus

@@ -1,0 +1,3 @@
+add_executable(bus_pingpong bus_pingpong.cpp)
+target_link_libraries(bus_pingpong PRIVATE flight_bus)
+flight_warnings(bus_pingpong)
