@@ -15,12 +15,21 @@
 #include <omp.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <string>
 
 namespace {
+
+// CPU time of the whole process (all threads) [s]: on a shared machine it shows the work done,
+// while the wall time of the JSON lines also holds the time other processes took the cores.
+double process_cpu_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
 
 template <class T>
 std::size_t bytes_of(const std::vector<T>& v) {
@@ -59,9 +68,11 @@ int main(int argc, char** argv) {
       solver.set_state([&](const cfd::Vec3&) { return stream; });
       solver.iterate_steady(3, 0.0);  // warm up: pages touched, flow around the body started
 
+      const double cpu_start = process_cpu_seconds();
       const auto start = std::chrono::steady_clock::now();
       solver.iterate_steady(iterations, 0.0);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double cpu_seconds = process_cpu_seconds() - cpu_start;
 
       const double us_per_cell_iteration = seconds * 1e6 / (cells * iterations);
       std::printf(
@@ -70,6 +81,8 @@ int main(int argc, char** argv) {
           mesh.cell_count(), threads, us_per_cell_iteration, 0.5 * us_per_cell_iteration,
           static_cast<double>(solver.bytes_allocated() + mesh_bytes(mesh)) / cells);
       std::fflush(stdout);
+      std::fprintf(stderr, "bench_solver: %d thread(s): %d iterations, wall %.3f s, process CPU %.3f s (%.4f us per cell iteration)\n",
+                   threads, iterations, seconds, cpu_seconds, cpu_seconds * 1e6 / (cells * iterations));
     }
   } catch (const std::exception& error) {
     std::fprintf(stderr, "bench_solver: %s\n", error.what());

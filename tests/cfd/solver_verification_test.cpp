@@ -129,6 +129,27 @@ TEST(EulerSolver, DualTimeStepsWithAGlobalPseudoStepConserveMassAndEnergy) {
   EXPECT_GT(change, 1e-3);  // the flow did evolve
 }
 
+TEST(EulerSolver, PatchLoadsOfFluidAtRestArePressureTimesAreaAndItsMoment) {
+  // Fluid at rest stays at rest, and the wall pressure is its pressure: on the side x = 2 of
+  // the box [0,2]x[0,1]x[0,1] the force is p A x and the moment about the origin is
+  // (2, 0.5, 0.5) x (p A, 0, 0) = (0, 0.5 p A, -0.5 p A) with A = 1.
+  const Mesh mesh = tet_box(4, 3, 3, Vec3(0, 0, 0), Vec3(2, 1, 1), BoundaryKind::slip_wall, TetSplit::five);
+  SolverConfig config;
+  config.time_mode = TimeMode::steady;
+  Solver solver(mesh, config);
+  solver.iterate_steady(2, 0.0);
+  std::size_t x_max = mesh.patches.size();
+  for (std::size_t p = 0; p < mesh.patches.size(); ++p)
+    if (mesh.patches[p].name == "x_max") x_max = p;
+  ASSERT_LT(x_max, mesh.patches.size());
+  const double p = 1.0 / heat_capacity_ratio;
+  const PatchLoads loads = solver.patch_loads(x_max, Vec3::Zero());
+  EXPECT_NEAR((loads.force - Vec3(p, 0, 0)).norm(), 0.0, 1e-14);
+  EXPECT_NEAR((loads.torque - Vec3(0, 0.5 * p, -0.5 * p)).norm(), 0.0, 1e-14);
+  // About the patch centre the moment vanishes.
+  EXPECT_NEAR(solver.patch_loads(x_max, Vec3(2, 0.5, 0.5)).torque.norm(), 0.0, 1e-14);
+}
+
 // --- Sod's shock tube ---------------------------------------------------------------------
 
 struct TubeRun {

@@ -15,6 +15,16 @@
 // break the maximum principle in this per-cell form.) Venkatakrishnan's limiter proper adds
 // eps^2 = (K h)^3 to the numerator and denominator, which switches limiting off in smooth
 // regions where the variations are below eps; it is the option for smooth problems.
+//
+// Stability: the unlimited reconstruction (LimiterKind::none), and Venkatakrishnan's with a
+// large K, blew up in our tests on tetrahedral tubes one to two cells thick (an isentropic
+// simple wave, explicitly and with converged dual time steps alike) and on the sphere. Haider,
+// Croisille and Courbet (Numer. Math. 2009) show that cell-centred MUSCL on unstructured meshes
+// needs the slope limitation for stability; use none only for analysis, not for runs.
+//
+// gradients.cpp evaluates min_f psi(y_f) without a division per face: every psi here, clipped
+// to 1, is non-increasing in |increment| for a fixed allowed increment, so the minimum is taken
+// at the largest positive and the most negative face increment.
 
 #include <algorithm>
 
