@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Flies a scenario with the services as separate processes over DDS (DESIGN.md section 2):
-# dynamics, autopilot, fluid and the flight monitor. Sets the project up first.
+# dynamics, autopilot, fluid, the flight monitor and the MCAP recorder. Sets the project up first.
 #
 #   deploy/flight.sh [--scenario FILE] [--fidelity bemt|resolved] [--end-time S] [--out DIR]
 #                    [--dds fastdds|cyclone] [--dds-fluid V] [--dds-dynamics V]
 #                    [--dds-autopilot V] [--dds-monitor V] [--domain ID] [--no-setup] [--quiet]
 #
 # Everything the flight writes goes to --out (default flights/<scenario>-<fidelity>):
-# history.csv, summary.json, and each service's log and statistics.
+# history.csv, summary.json, flight.mcap (every message), and each service's log and statistics.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${FLIGHT_BUILD_DIR:-$here/build}"
@@ -49,7 +49,7 @@ name="$(basename "$scenario" .json)"
 out="${out:-$here/flights/$name-$fidelity}"
 mkdir -p "$out"
 out="$(cd "$out" && pwd)"
-rm -f "$out"/history.csv "$out"/summary.json "$out"/*.log "$out"/*_stats.json
+rm -f "$out"/history.csv "$out"/summary.json "$out"/flight.mcap "$out"/*.log "$out"/*_stats.json
 
 common=(--scenario "$scenario" --fidelity "$fidelity" --domain "$domain")
 [[ -n "$end_time" ]] && common+=(--end-time "$end_time")
@@ -68,20 +68,24 @@ trap 'kill -INT "${pid[dynamics]}" 2>/dev/null || true' INT
 trap 'stop_all' TERM
 
 [[ $quiet == 1 ]] && progress=(--no-progress) || progress=()
-start dynamics services/dynamics/service/dynamics --observers 1 --stats "$out/dynamics_stats.json"
-start autopilot services/autopilot/service/autopilot --observers 1 --stats "$out/autopilot_stats.json"
-start fluid services/fluid/service/fluid --observers 1 --stats "$out/fluid_stats.json"
+start dynamics services/dynamics/service/dynamics --observers 2 --stats "$out/dynamics_stats.json"
+start autopilot services/autopilot/service/autopilot --observers 2 --stats "$out/autopilot_stats.json"
+start fluid services/fluid/service/fluid --observers 2 --stats "$out/fluid_stats.json"
 # The monitor's progress line goes to the terminal (stderr); its summary to stdout.
 "$build/services/recorder/flight_monitor" --dds "${vendor[monitor]:-$vendor_all}" "${common[@]}" \
     --out "$out" "${progress[@]}" > "$out/summary.txt" &
 pid[monitor]=$!
+# The recorder (observer 2) writes every topic to flight.mcap; its one-line summary to recorder.txt.
+"$build/services/recorder/recorder" --dds "$vendor_all" "${common[@]}" --out "$out/flight.mcap" \
+    > "$out/recorder.txt" 2> "$out/recorder.log" &
+pid[recorder]=$!
 
 status=0
 failed=()
-for role in dynamics autopilot fluid monitor; do
+for role in dynamics autopilot fluid monitor recorder; do
   if ! wait "${pid[$role]}"; then status=1; failed+=("$role"); fi
 done
-for role in dynamics autopilot fluid; do
+for role in dynamics autopilot fluid recorder; do
   [[ -s "$out/$role.log" ]] && sed "s/^/[$role] /" "$out/$role.log" >&2
 done
 if ((status)); then
@@ -89,4 +93,4 @@ if ((status)); then
   exit 1
 fi
 [[ $quiet == 1 ]] || cat "$out/summary.txt"
-echo "flight.sh: wrote $out/history.csv and $out/summary.json"
+echo "flight.sh: wrote $out/history.csv, $out/summary.json and $out/flight.mcap"

@@ -1,0 +1,97 @@
+#include "recorder.hpp"
+
+#include "topics_mcap.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <memory>
+
+namespace flight::recorder {
+
+void FlightEnd::on_last_state(std::uint64_t state_count, clock::time_point now) {
+  last_state_count_ = state_count;
+  on_stop_request(now);  // if a producer of the last step died, do not wait for ever
+}
+
+void FlightEnd::on_stop_request(clock::time_point now) {
+  deadline_ = std::min(deadline_, now + grace_);
+}
+
+bool FlightEnd::complete(const std::map<std::string, std::uint64_t>& counts, clock::time_point now) const {
+  if (now >= deadline_) return true;
+  if (last_state_count_ == 0) return false;
+  for (const auto& [topic, count] : counts)
+    if (count > 1 && count < last_state_count_) return false;
+  return true;
+}
+
+namespace {
+
+struct Subscription {
+  TopicChannel layout;
+  std::unique_ptr<bus::RawReader> reader;
+  std::uint32_t next_sequence = 0;
+};
+
+bool is_topic(const Subscription& s, std::string_view name) { return s.layout.topic.topic_name == name; }
+
+}  // namespace
+
+RecordResult run(const RecorderOptions& o, bus::Participant& participant) {
+  const auto parent = std::filesystem::path(o.out_path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+
+  std::vector<Subscription> subscriptions;
+  for (TopicChannel& layout : flight_channels()) {
+    auto reader = participant.create_reader(layout.topic, layout.profile);
+    subscriptions.push_back({std::move(layout), std::move(reader)});
+  }
+  mcap::Writer file(o.out_path, o.mcap);
+  for (const auto& schema : flight_schemas()) file.add_schema(schema);
+  for (const auto& s : subscriptions) file.add_channel(s.layout.channel);
+
+  RecordResult result;
+  for (const auto& s : subscriptions) result.counts[s.layout.channel.topic] = 0;
+  FlightEnd end(std::chrono::milliseconds(static_cast<long>(o.grace_s * 1000)));
+  bool signalled = false;
+  bus::Sample sample;
+  mcap::Message message;
+  for (;;) {
+    bool took = false;
+    const auto now = FlightEnd::clock::now();
+    for (Subscription& s : subscriptions) {
+      while (s.reader->take(sample)) {
+        took = true;
+        message.channel_id = s.layout.channel.id;
+        message.sequence = s.next_sequence++;
+        message.log_time = static_cast<std::uint64_t>(sample.receive_time_ns);
+        message.publish_time = static_cast<std::uint64_t>(sample.source_time_ns);
+        message.data = sample.bytes;
+        file.write(message);
+        const std::uint64_t count = ++result.counts[s.layout.channel.topic];
+        if (is_topic(s, TopicTraits<msg::VehicleState>::topic_name) &&
+            cdr::decode<msg::VehicleState>(sample.bytes).last) {
+          end.on_last_state(count, now);
+          result.why_ended = "the flight's last step";
+        }
+        if (is_topic(s, TopicTraits<msg::FlightControl>::topic_name) && !end.flight_ended()) {
+          end.on_stop_request(now);
+          result.why_ended = "a FlightControl stop request";
+        }
+      }
+    }
+    if (!signalled && service::stop_requested()) {
+      signalled = true;
+      end.on_stop_request(now);
+      if (!end.flight_ended()) result.why_ended = "a stop signal";
+    }
+    if (end.complete(result.counts, now)) break;
+    // Nothing new: sleep briefly on the busiest topic (VehicleState, the first one).
+    if (!took) subscriptions.front().reader->wait_for_data(std::chrono::milliseconds(2));
+  }
+  file.close();
+  for (const auto& [topic, count] : result.counts) result.messages += count;
+  return result;
+}
+
+}  // namespace flight::recorder

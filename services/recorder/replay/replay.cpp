@@ -1,0 +1,148 @@
+#include "replay.hpp"
+
+#include "../recorder/topics_mcap.hpp"
+#include "service/service.hpp"
+
+#include <cstdio>
+#include <thread>
+#include <tuple>
+#include <unistd.h>
+
+namespace flight::replay {
+namespace {
+
+// Every topic type of the IDL; the static_assert below keeps it in step with all_topics.
+using TopicTypes = std::tuple<msg::VehicleState, msg::RotorCommand, msg::BodyLoads, msg::AutopilotStatus,
+                              msg::FluidStatus, msg::RunInfo, msg::FlightControl>;
+
+template <std::size_t... I>
+constexpr bool same_as_idl(std::index_sequence<I...>) {
+  return std::tuple_size_v<TopicTypes> == all_topics.size() &&
+         ((TopicTraits<std::tuple_element_t<I, TopicTypes>>::topic_name == all_topics[I].topic_name) && ...);
+}
+static_assert(same_as_idl(std::make_index_sequence<std::tuple_size_v<TopicTypes>>{}),
+              "replay's TopicTypes must list the topics of idl/flight.idl in order");
+
+template <class T>
+std::optional<double> time_of(std::span<const std::uint8_t> bytes) {
+  if constexpr (requires(T m) { m.time; }) {
+    return cdr::decode<T>(std::vector<std::uint8_t>(bytes.begin(), bytes.end())).time;
+  } else {
+    return std::nullopt;
+  }
+}
+
+struct Publisher {
+  std::unique_ptr<bus::RawWriter> writer;
+  bus::QosProfile profile = bus::QosProfile::step_stream;
+  std::uint64_t unacknowledged = 0;
+};
+
+constexpr std::uint64_t acknowledge_every = 200;  // [messages] well below the history depth of 1000
+
+std::map<std::uint16_t, Publisher> make_publishers(const mcap::Recording& r, bus::Participant& participant) {
+  std::map<std::uint16_t, Publisher> publishers;
+  for (const mcap::Channel& channel : r.channels) {
+    const auto topic = recorder::find_topic(channel.topic);
+    if (!topic) throw std::runtime_error("the recording has topic " + channel.topic + ", which idl/flight.idl does not define");
+    const auto qos = channel.metadata.find("qos_profile");
+    const auto profile = qos == channel.metadata.end() ? std::optional(recorder::profile_of(channel.topic))
+                                                       : recorder::profile_from_name(qos->second);
+    if (!profile) throw std::runtime_error("channel " + channel.topic + " has an unknown qos_profile " + qos->second);
+    publishers[channel.id] = {participant.create_writer(*topic, *profile), *profile};
+  }
+  return publishers;
+}
+
+class Progress {
+ public:
+  explicit Progress(bool enabled) : enabled_(enabled), tty_(isatty(2)) {}
+  void update(std::size_t done, std::size_t total, double sim_time, bool final) {
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (!final && now - last_ < std::chrono::seconds(1)) return;
+    last_ = now;
+    std::fprintf(stderr, "%sreplay: t = %7.2f s  %zu/%zu messages  %3.0f%%%s", tty_ ? "\r" : "", sim_time, done,
+                 total, total ? 100.0 * static_cast<double>(done) / static_cast<double>(total) : 100.0,
+                 tty_ && !final ? "" : "\n");
+  }
+
+ private:
+  bool enabled_, tty_;
+  std::chrono::steady_clock::time_point last_{};
+};
+
+}  // namespace
+
+std::optional<double> simulation_time(std::string_view type_name, std::span<const std::uint8_t> bytes) {
+  std::optional<double> time;
+  [&]<std::size_t... I>(std::index_sequence<I...>) {
+    ((TopicTraits<std::tuple_element_t<I, TopicTypes>>::type_name == type_name
+          ? (void)(time = time_of<std::tuple_element_t<I, TopicTypes>>(bytes))
+          : void()),
+     ...);
+  }(std::make_index_sequence<std::tuple_size_v<TopicTypes>>{});
+  return time;
+}
+
+std::vector<std::size_t> select_messages(const mcap::Recording& r, const ReplayOptions& o) {
+  for (const auto& topic : o.topics)
+    if (std::none_of(r.channels.begin(), r.channels.end(), [&](const mcap::Channel& c) { return c.topic == topic; }))
+      throw std::runtime_error("--topics: the recording has no topic " + topic);
+  std::vector<std::size_t> selected;
+  double current_time = -std::numeric_limits<double>::infinity();  // [s] of the latest step message
+  for (std::size_t i = 0; i < r.messages.size(); ++i) {
+    const mcap::Message& m = r.messages[i];
+    const mcap::Channel& channel = *r.channel(m.channel_id);
+    if (!o.topics.empty() && !o.topics.count(channel.topic)) continue;
+    const mcap::Schema* schema = r.schema(channel.schema_id);
+    const auto time = schema ? simulation_time(schema->name, m.data) : std::nullopt;
+    if (time) current_time = *time;
+    const bool configuration = recorder::profile_of(channel.topic) == bus::QosProfile::latched && !time;
+    if (configuration || (current_time >= o.start_s && current_time <= o.end_s)) selected.push_back(i);
+  }
+  return selected;
+}
+
+std::uint64_t run(const ReplayOptions& o, bus::Participant& participant) {
+  const mcap::Recording r = mcap::read_file(o.in_path);
+  const std::vector<std::size_t> selected = select_messages(r, o);
+  auto publishers = make_publishers(r, participant);
+
+  if (o.subscribers > 0) {
+    std::vector<bus::MatchRequirement> requirements;
+    for (auto& [id, p] : publishers)
+      requirements.push_back({[w = p.writer.get()] { return w->matched_readers(); }, o.subscribers,
+                              r.channel(id)->topic + " readers"});
+    bus::wait_for_matches(requirements, o.match_timeout, "replay");
+  }
+
+  Progress progress(o.progress);
+  std::uint64_t written = 0;
+  do {
+    const auto wall_start = std::chrono::steady_clock::now();
+    const std::uint64_t log_start = selected.empty() ? 0 : r.messages[selected.front()].log_time;
+    double sim_time = 0.0;
+    for (std::size_t n = 0; n < selected.size() && !service::stop_requested(); ++n) {
+      const mcap::Message& m = r.messages[selected[n]];
+      if (!o.as_fast_as_possible && m.log_time > log_start) {
+        const auto offset = std::chrono::nanoseconds(static_cast<std::int64_t>(static_cast<double>(m.log_time - log_start) / o.rate));
+        std::this_thread::sleep_until(wall_start + offset);
+      }
+      Publisher& p = publishers.at(m.channel_id);
+      p.writer->write(m.data);
+      ++written;
+      if (++p.unacknowledged >= acknowledge_every) {
+        p.writer->wait_for_acknowledgments(std::chrono::seconds(10));
+        p.unacknowledged = 0;
+      }
+      const mcap::Schema* schema = r.schema(r.channel(m.channel_id)->schema_id);
+      if (auto t = schema ? simulation_time(schema->name, m.data) : std::nullopt) sim_time = *t;
+      progress.update(n + 1, selected.size(), sim_time, n + 1 == selected.size());
+    }
+  } while (o.loop && !service::stop_requested());
+  for (auto& [id, p] : publishers) p.writer->wait_for_acknowledgments(std::chrono::seconds(10));
+  return written;
+}
+
+}  // namespace flight::replay

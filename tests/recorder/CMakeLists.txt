@@ -1,0 +1,16 @@
+# Recorder suite: the MCAP library (unit tests), and flights recorded, replayed, killed and
+# recovered, checked with Foxglove's JavaScript readers (record_test.sh, DDS domains 150-159).
+find_package(ZLIB REQUIRED)
+add_executable(mcap_tests mcap_test.cpp)
+target_link_libraries(mcap_tests PRIVATE flight_mcap GTest::gtest_main ZLIB::ZLIB ${ZSTD_LIBRARY})
+target_include_directories(mcap_tests PRIVATE ${ZSTD_INCLUDE_DIR})
+flight_warnings(mcap_tests)
+gtest_discover_tests(mcap_tests)
+
+set(record_test ${CMAKE_CURRENT_SOURCE_DIR}/record_test.sh)
+foreach(case recorded_flight_counts_and_values_match_history replay_into_second_recorder_holds_same_messages
+             killed_recorder_is_recovered_and_accepted_by_js_reader)
+  add_test(NAME Recorder.${case} COMMAND bash ${record_test} ${case})
+  set_tests_properties(Recorder.${case} PROPERTIES
+    ENVIRONMENT "FLIGHT_BUILD_DIR=${PROJECT_BINARY_DIR}" TIMEOUT 300 SKIP_RETURN_CODE 77)
+endforeach()

@@ -1,0 +1,120 @@
+#!/usr/bin/env bash
+# Recorder flight tests: a bemt flight recorded by deploy/flight.sh, read with Foxglove's
+# JavaScript MCAP and OMG IDL readers (js/check_mcap.js), replayed into a second recorder,
+# and a recorder killed with SIGKILL then recovered. DDS domains 150-159.
+#   record_test.sh CASE        (exit 77 = skipped: node or the npm packages are missing)
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+build="${FLIGHT_BUILD_DIR:-$here/build}"
+js="$here/tests/recorder/js"
+work="$(mktemp -d)"
+pids=()
+cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; rm -rf "$work"; }
+trap cleanup EXIT
+fail() { echo "FAILED: $*" >&2; exit 1; }
+command -v node >/dev/null || { echo "SKIPPED: node is not installed"; exit 77; }
+[[ -d "$js/node_modules/@mcap/core" && -d "$js/node_modules/@foxglove/omgidl-serialization" ]] \
+  || { echo "SKIPPED: run 'npm ci --prefix tests/recorder/js' first"; exit 77; }
+fly() { "$here/deploy/flight.sh" --no-setup --quiet "$@"; }
+check() { node "$js/check_mcap.js" "$@"; }
+
+case "$1" in
+  recorded_flight_counts_and_values_match_history)
+    fly --domain 150 --end-time 2 --out "$work/f"
+    check "$work/f/flight.mcap" --series > "$work/js.json" || fail "the JS reader refused the recording"
+    /usr/bin/python3 - "$work/js.json" "$work/f/history.csv" "$work/f/summary.json" <<'PY'
+import csv, json, sys
+js = json.load(open(sys.argv[1])); rows = list(csv.DictReader(open(sys.argv[2])))
+steps = json.load(open(sys.argv[3]))["steps"]
+def check(ok, what):
+    if not ok: sys.exit("FAILED: " + what)
+t = js["topics"]
+for topic in ["VehicleState", "RotorCommand", "BodyLoads", "AutopilotStatus", "FluidStatus"]:
+    check(t[topic]["count"] == steps + 1, f"{topic}: {t[topic]['count']} messages for {steps} steps (+1 for step 0)")
+    check(t[topic]["statistics_count"] == t[topic]["count"], f"{topic}: statistics agree")
+    check(t[topic]["sequences_in_order"], f"{topic}: sequences count up from 0")
+    check(t[topic]["schema"] == "flight::" + topic and t[topic]["qos_profile"] == "step_stream", f"{topic}: schema, QoS")
+check(t["RunInfo"]["count"] == 1 and t["RunInfo"]["qos_profile"] == "latched", "one latched RunInfo")
+check(t["RunInfo"]["first"]["step_count"] == steps, "RunInfo decodes: step_count")
+check(t["FlightControl"]["count"] == 0, "no stop request")
+check(t["VehicleState"]["last"]["last"] is True, "the last VehicleState says last")
+check(t["FluidStatus"]["first"]["fidelity"] == "bemt", "strings decode")
+series = js["vehicle_state_series"]
+check(len(series) == len(rows), "a VehicleState per history row")
+for (step, time, x, y, z), row in zip(series, rows):
+    # history.csv prints with %.17g, so the doubles compare exactly.
+    check(step == int(row["step"]) and time == float(row["time_s"]), f"step/time at step {step}")
+    check((x, y, z) == (float(row["x_m"]), float(row["y_m"]), float(row["z_m"])), f"position at step {step}")
+last = rows[-1]
+check(abs(t["BodyLoads"]["last"]["force"][1] - float(last["fy_N"])) == 0, "BodyLoads force of the last step")
+check(t["RotorCommand"]["last"]["rotor_speed"][0] == float(last["rotor0_rad_s"]), "RotorCommand of the last step")
+print(f"{js['messages']} messages in {js['chunks']} chunks; every VehicleState equals history.csv")
+PY
+    ;;
+  replay_into_second_recorder_holds_same_messages)
+    fly --domain 151 --end-time 1 --out "$work/f"
+    "$build/services/recorder/recorder" --domain 152 --out "$work/replayed.mcap" > "$work/recorder2.txt" &
+    pids+=($!)
+    "$build/services/recorder/replay" --domain 152 --as-fast-as-possible --no-progress "$work/f/flight.mcap"
+    wait "${pids[0]}" || fail "the second recorder failed"
+    cat "$work/recorder2.txt"
+    check "$work/f/flight.mcap" > "$work/a.json" || fail "JS reader refused the original"
+    check "$work/replayed.mcap" > "$work/b.json" || fail "JS reader refused the replayed recording"
+    /usr/bin/python3 - "$work/a.json" "$work/b.json" <<'PY'
+import json, sys
+a, b = (json.load(open(p))["topics"] for p in sys.argv[1:])
+for topic in a:
+    if (a[topic]["count"], a[topic]["digest"]) != (b[topic]["count"], b[topic]["digest"]):
+        sys.exit(f"FAILED: {topic}: {a[topic]['count']} recorded, {b[topic]['count']} replayed, or other bytes")
+print("every topic holds the same messages, byte for byte, in the same order")
+PY
+    # A paced, filtered replay: only VehicleState between 0.2 s and 0.4 s of simulation time.
+    "$build/services/recorder/recorder" --domain 153 --out "$work/window.mcap" --grace 1 > /dev/null &
+    pids+=($!)
+    "$build/services/recorder/replay" --domain 153 --rate 4 --start 0.2 --end 0.4 --topics VehicleState \
+        --no-progress "$work/f/flight.mcap"
+    sleep 0.5; kill -TERM "${pids[1]}"; wait "${pids[1]}" || fail "the window recorder failed"
+    check "$work/window.mcap" --series > "$work/w.json" || fail "JS reader refused the window recording"
+    /usr/bin/python3 - "$work/w.json" <<'PY'
+import json, sys
+w = json.load(open(sys.argv[1]))
+times = [row[1] for row in w["vehicle_state_series"]]
+if not (len(times) == 201 and abs(times[0] - 0.2) < 1e-9 and abs(times[-1] - 0.4) < 1e-9):
+    sys.exit(f"FAILED: window replay gave {len(times)} states from {times[:1]} to {times[-1:]}")
+if any(t["count"] for name, t in w["topics"].items() if name != "VehicleState"):
+    sys.exit("FAILED: --topics let other topics through")
+print("the window replay published VehicleState 0.2 s .. 0.4 s only")
+PY
+    ;;
+  killed_recorder_is_recovered_and_accepted_by_js_reader)
+    fly --domain 154 --end-time 600 --step-timeout 5 --out "$work/k" > /dev/null 2>&1 &
+    launcher=$!
+    pids+=($launcher)
+    recorder=""
+    for _ in $(seq 600); do  # until a few chunks (1 MiB each uncompressed) are on disk
+      recorder=$(pgrep -f -- "--out $work/k/flight.mcap" || true)
+      [[ -n "$recorder" && -f "$work/k/flight.mcap" && $(stat -c %s "$work/k/flight.mcap") -gt 400000 ]] && break
+      sleep 0.1
+    done
+    [[ -n "$recorder" ]] || fail "the recorder never started"
+    kill -9 "$recorder"
+    dyn=$(pgrep -f -- "$work/k/dynamics_stats.json" || true)
+    [[ -n "$dyn" ]] && kill -INT "$dyn"
+    wait "$launcher" 2>/dev/null || true
+    cp "$work/k/flight.mcap" "$work/killed.mcap"
+    if check "$work/killed.mcap" > /dev/null 2>&1; then fail "the JS reader accepted a truncated file"; fi
+    "$build/services/recorder/recorder" recover "$work/killed.mcap" "$work/recovered.mcap" | tee "$work/recover.txt"
+    check "$work/recovered.mcap" --series > "$work/r.json" || fail "the JS reader refused the recovered file"
+    /usr/bin/python3 - "$work/r.json" "$work/recover.txt" <<'PY'
+import json, re, sys
+r = json.load(open(sys.argv[1])); said = open(sys.argv[2]).read()
+n = int(re.search(r"recovered (\d+) messages", said).group(1))
+if r["messages"] != n or n == 0: sys.exit(f"FAILED: JS reader sees {r['messages']} messages, recover wrote {n}")
+steps = [row[0] for row in r["vehicle_state_series"]]
+if steps != list(range(len(steps))): sys.exit("FAILED: the recovered VehicleStates are not steps 0, 1, 2, ...")
+print(f"recovered {n} messages: VehicleState steps 0..{steps[-1]}; JS reader accepts the file")
+PY
+    ;;
+  *) fail "unknown case $1" ;;
+esac
+echo "PASSED: $1"
