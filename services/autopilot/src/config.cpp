@@ -45,7 +45,7 @@ const std::vector<ParameterSpec>& parameter_table() {
       {"speed_damping", 0.9, 0.2, 3.0, "-",
        "Damping ratio zeta of the forward and lateral speed loops (PI on -g/s and +g/s).",
        [](AutopilotConfig& c) -> double& { return c.speed_damping; }},
-      {"bandwidth_separation", 4.0, 2.0, 20.0, "-",
+      {"bandwidth_separation", 3.0, 2.0, 20.0, "-",
        "Ratio of inner to outer loop bandwidth in every cascade: angle = rate/N, speed = "
        "angle/N, position = speed/N, altitude = vertical speed/N.",
        [](AutopilotConfig& c) -> double& { return c.bandwidth_separation; }},
