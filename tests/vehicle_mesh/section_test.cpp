@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "cfd/vehicle_geometry.hpp"
+#include "flight/json_config.hpp"
+#include "flight/vehicle.hpp"
 
 namespace {
 
@@ -48,6 +50,16 @@ TEST(NacaSection, CamberedSectionRunsFromTrailingEdgeOverTheSuctionSide) {
   EXPECT_NEAR(0.5 * (upper_y + lower_y), 0.04 * (1.0 - std::pow((polygon[20].x() - 0.4) / 0.6, 2)), 0.005);
   // Camber does not change the area to first order.
   EXPECT_NEAR(cfd::polygon_area(polygon), analytic_section_area(0.12), 0.01 * analytic_section_area(0.12));
+}
+
+TEST(VehicleFile, OneRotorIsRefusedForFlightAndAcceptedForRigAndMeshUses) {
+  const std::string path = FLIGHT_SOURCE_DIR "/vehicles/isolated_rotor.json";
+  EXPECT_THROW(flight::load_vehicle(path), flight::ConfigError);
+  const flight::Vehicle v = flight::load_vehicle(path, flight::RotorCountRule::one_to_eight);
+  EXPECT_EQ(v.rotors.size(), 1u);
+  EXPECT_EQ(cfd::zone_names(v), (std::vector<std::string>{"fuselage_zone", "rotor_0"}));
+  const auto eight = flight::load_vehicle(FLIGHT_SOURCE_DIR "/vehicles/sd03.json", flight::RotorCountRule::one_to_eight);
+  EXPECT_EQ(eight.rotors.size(), 8u);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <set>
 
 #include "cfd/mesh.hpp"
 #include "cfd/vehicle_geometry.hpp"
@@ -124,6 +125,32 @@ TEST(IsolatedRotorZone, MeshesIntoAValidMeshWithBladesHubAndInterface) {
   EXPECT_NEAR(total_volume_m3(mesh), fluid_m3, 0.005 * fluid_m3);
 }
 
+// The isolated rotor turns about +y (spin +1): blade 0 lies along +x and moves towards -z, so
+// its leading edge faces -z and, pitched nose up towards +y, its trailing edge lies lower.
+TEST(IsolatedRotorZone, BladesFaceTheirMotionWithTheLeadingEdgeUpAtTheFilePitch) {
+  const flight::Vehicle vehicle = any_rotor_count(isolated_rotor_path);
+  const cfd::Mesh mesh = coarse_zone_mesh(vehicle, "rotor_0");
+  const cfd::Patch* blades = find_patch(mesh, "blades_0");
+  ASSERT_NE(blades, nullptr);
+  // Faces of blade 0 in a thin band about r = 0.4 m: least squares y = a + b z, area-weighted.
+  double w = 0, wz = 0, wy = 0, wzz = 0, wzy = 0;
+  for (cfd::Index f = blades->first_face; f < blades->first_face + blades->face_count; ++f) {
+    const Eigen::Vector3d c = mesh.face_centroid[f];
+    if (c.x() < 0.37 || c.x() > 0.43) continue;
+    const double a = mesh.face_area_vector[f].norm();
+    w += a; wz += a * c.z(); wy += a * c.y(); wzz += a * c.z() * c.z(); wzy += a * c.z() * c.y();
+  }
+  ASSERT_GT(w, 0.0);
+  const double mean_z = wz / w;
+  const double slope = (wzy / w - mean_z * wy / w) / (wzz / w - mean_z * mean_z);
+  const flight::Propeller& prop = vehicle.propellers.front();
+  const double fraction = (0.4 - prop.hub_radius_m) / (prop.radius_m - prop.hub_radius_m);
+  const double pitch_rad = (prop.collective_deg + prop.root_twist_deg +
+                            fraction * (prop.tip_twist_deg - prop.root_twist_deg)) * pi / 180.0;
+  EXPECT_NEAR(slope, -std::tan(pitch_rad), 0.05);  // trailing edge (+z) lower (-y)
+  EXPECT_GT(mean_z, 0.0);  // most of the chord lies behind the quarter-chord pitch axis
+}
+
 TEST(IsolatedRotorFuselageZone, IsTheFarFieldSphereMinusTheRotorZone) {
   const flight::Vehicle vehicle = any_rotor_count(isolated_rotor_path);
   const cfd::Mesh mesh = coarse_zone_mesh(vehicle, "fuselage_zone");
@@ -165,6 +192,46 @@ TEST(Sd03LowerRotorZone, TouchesItsUpperPartnerAtTheCommonPlane) {
   const double plane_y_m = 0.5 * (vehicle.rotor_position_body(0).y() + vehicle.rotor_position_body(1).y());
   for (cfd::Index f = common.first_face; f < common.first_face + common.face_count; ++f)
     ASSERT_NEAR(mesh.face_centroid[f].y(), plane_y_m, 1e-6);
+}
+
+// The sd03 fuselage zone, at sizes coarser than the coarse preset to keep CI short.
+TEST(Sd03FuselageZone, HasTheWallsFarFieldAndOneInterfacePerRotorZone) {
+  const flight::Vehicle vehicle = flight::load_vehicle(sd03_path);
+  cfd::MeshPreset quick = cfd::mesh_preset("coarse");
+  quick.sizes.rotor_zone_m = 0.2;
+  quick.sizes.fuselage_m = 0.2;  // Gmsh 4.8 crashes (SIGSEGV) at 0.3 m on sd03's 6 cm skids
+  quick.sizes.farfield_m = 10.0;
+  const std::string path = scratch_msh("sd03_fuselage_zone");
+  cfd::mesh_zone(vehicle, quick, "fuselage_zone", path);
+  const cfd::Mesh mesh = cfd::read_gmsh(path, cfd::vehicle_patch_kinds(vehicle));
+  std::filesystem::remove(path);
+  std::set<std::string> names;
+  for (const cfd::Patch& p : mesh.patches) names.insert(p.name);
+  std::set<std::string> expected{"farfield", "fuselage"};
+  for (int i = 0; i < 8; ++i) {
+    expected.insert("interface_rotor_" + std::to_string(i));
+    // sd03's nacelles (y 0.05 .. 0.55 m) end inside the stacked zones (y 0 .. 0.6 m): the
+    // hub columns' ends are uncovered, one per zone.
+    expected.insert("hub_" + std::to_string(i));
+  }
+  EXPECT_EQ(names, expected);
+  EXPECT_LT(boundary_area_sum(mesh).norm(), 1e-6);
+
+  // Each zone shows the fuselage zone its lateral surface and its outer annular cap (less the
+  // arm footprint of about 0.01 m^2 on the lower zones).
+  const flight::Propeller& prop = vehicle.propellers.front();
+  const double zone_radius_m = cfd::GeometryOptions{}.zone_radius_factor * prop.radius_m;
+  const double interface_m2 = 2 * pi * zone_radius_m * 0.3 +
+                              pi * (zone_radius_m * zone_radius_m - prop.hub_radius_m * prop.hub_radius_m);
+  for (int i = 0; i < 8; ++i)
+    EXPECT_NEAR(patch_area_m2(mesh, "interface_rotor_" + std::to_string(i)), interface_m2, 0.01 * interface_m2) << i;
+  for (int i = 0; i < 8; ++i)
+    EXPECT_NEAR(patch_area_m2(mesh, "hub_" + std::to_string(i)), pi * prop.hub_radius_m * prop.hub_radius_m,
+                0.05 * pi * prop.hub_radius_m * prop.hub_radius_m) << i;
+  // The fuselage wall: at least the ellipsoid's surface (Thomsen's formula, 8.32 m^2, less
+  // the small attachments), at most the sum of all non-propeller solids' surfaces (14.3 m^2).
+  EXPECT_GT(patch_area_m2(mesh, "fuselage"), 8.0);
+  EXPECT_LT(patch_area_m2(mesh, "fuselage"), 14.3);
 }
 
 TEST(RotorZones, OverlappingZonesOfDifferentUnitsAreRefused) {

@@ -37,6 +37,7 @@ struct Options {
   std::vector<std::string> zones;
   int jobs = 2;
   bool mass_properties = true;
+  bool check = false;
   // Overrides of the preset's sizes [m] (0: keep the preset's), for mesh studies.
   cfd::MeshSizes size_overrides{0, 0, 0, 0, 0};
 };
@@ -99,6 +100,9 @@ std::string finish_child(const Child& child) {
   ::close(child.read_fd);
   int status = 0;
   ::waitpid(child.pid, &status, 0);
+  if (text.empty() && WIFSIGNALED(status))
+    text = "error the meshing process crashed (signal " + std::to_string(WTERMSIG(status)) +
+           "; Gmsh 4.8 does this on some size combinations, try other sizes)";
   if (text.empty()) text = "error the meshing process ended without a report (status " + std::to_string(status) + ")";
   return text;
 }
@@ -140,8 +144,27 @@ std::vector<cfd::ZoneMeshReport> mesh_all(const flight::Vehicle& vehicle, const 
       std::cerr << "flight_mesh: " << e.what() << '\n';
     }
   }
-  if (!first_error.empty()) throw std::runtime_error(first_error);
+  if (!first_error.empty()) throw std::runtime_error("not every zone was meshed (errors above)");
   return reports;
+}
+
+// Reads every written zone back through cfd::read_gmsh (which builds the cfd::Mesh and refuses
+// bad cells) and prints its volume and patches with their face counts and areas.
+void check_meshes(std::ostream& out, const flight::Vehicle& vehicle,
+                  const std::vector<cfd::ZoneMeshReport>& reports) {
+  for (const auto& r : reports) {
+    const cfd::Mesh mesh = cfd::read_gmsh(r.msh_path, cfd::vehicle_patch_kinds(vehicle));
+    double volume_m3 = 0.0;
+    for (const double v : mesh.cell_volume) volume_m3 += v;
+    out << "check " << r.zone << ": " << mesh.cell_count() << " cells, " << mesh.face_count()
+        << " faces, volume " << std::setprecision(4) << volume_m3 << " m^3; patches:";
+    for (const cfd::Patch& p : mesh.patches) {
+      double area_m2 = 0.0;
+      for (cfd::Index f = p.first_face; f < p.first_face + p.face_count; ++f) area_m2 += mesh.face_area_vector[f].norm();
+      out << ' ' << p.name << " (" << p.face_count << " faces, " << area_m2 << " m^2)";
+    }
+    out << '\n';
+  }
 }
 
 void print_matrix(std::ostream& out, const Eigen::Matrix3d& m) {
@@ -189,6 +212,7 @@ int run(const Options& o) {
   }
   std::cout << std::left << std::setw(16) << "total" << std::right << std::setw(10) << total
             << "   (sum of zone wall times " << std::fixed << std::setprecision(1) << mesh_seconds << " s)\n";
+  if (o.check) check_meshes(std::cout, vehicle, reports);
   if (o.mass_properties) print_mass_properties(std::cout, vehicle, preset);
   return 0;
 }
@@ -206,6 +230,7 @@ int main(int argc, char** argv) {
   app.add_option("--zone", o.zones, "only these zones (fuselage_zone, rotor_0 ...); default all");
   app.add_option("--jobs", o.jobs, "zones meshed at the same time")->check(CLI::Range(1, 64))->capture_default_str();
   app.add_flag("!--no-mass-properties", o.mass_properties, "skip the mass properties of the meshed airframe");
+  app.add_flag("--check", o.check, "read every zone back into a cfd::Mesh and list its patches");
   app.add_option("--blade-size", o.size_overrides.blade_m, "override: element size on the blades [m]");
   app.add_option("--hub-size", o.size_overrides.hub_m, "override: element size on the hubs [m]");
   app.add_option("--interface-size", o.size_overrides.rotor_zone_m, "override: element size on the rotor zone boundaries [m]");

@@ -692,7 +692,7 @@ MeshPreset mesh_preset(const std::string& name) {
   if (name == "paper") {
     preset.geometry.section_points_per_side = 20;
     preset.geometry.span_stations = 11;
-    preset.sizes = {0.008, 0.012, 0.04, 0.05, 3.0};
+    preset.sizes = {0.009, 0.013, 0.05, 0.07, 3.0};
     return preset;
   }
   std::string known;

@@ -25,8 +25,9 @@
 // matches them by face overlap. One MSH 4.1 file per zone, its cells in the physical volume
 // named after the zone, its boundary faces in physical surfaces:
 //   fuselage_zone: "farfield", "fuselage", "interface_rotor_<i>" (the part of the zone
-//                  boundary of rotor i that this zone touches), "hub_<i>" (an end of hub i
-//                  where no airframe continues it: an isolated rotor's hub);
+//                  boundary of rotor i that this zone touches), "hub_<i>" (an end of hub
+//                  column i that no airframe covers: an isolated rotor's hub, or sd03's
+//                  where its nacelle ends inside the zones);
 //   rotor_<i>:     "blades_<i>", "hub_<i>", "interface_rotor_<i>" (towards the fuselage
 //                  zone) and "interface_rotor_<i>_rotor_<j>" (the common plane with rotor j
 //                  of the same coaxial unit).
