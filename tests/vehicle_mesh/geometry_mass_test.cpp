@@ -28,7 +28,8 @@ flight::Solid ellipsoid(const Eigen::Vector3d& center, const Eigen::Vector3d& se
   return s;
 }
 
-flight::Solid cylinder(const Eigen::Vector3d& center, double radius, double length, const Eigen::Vector3d& axis) {
+flight::Solid cylinder(const Eigen::Vector3d& center, double radius, double length,
+                       const Eigen::Vector3d& axis) {
   flight::Solid s = box(center, {radius, length, 0.0});
   s.kind = flight::Solid::Kind::cylinder;
   s.axis = axis.normalized();
@@ -36,26 +37,30 @@ flight::Solid cylinder(const Eigen::Vector3d& center, double radius, double leng
 }
 
 // Relative agreement of everything: mass, volume, centre of mass, full inertia tensor.
-void expect_same(const flight::MassProperties& a, const flight::MassProperties& b, double relative) {
+void expect_same(const flight::MassProperties& a, const flight::MassProperties& b,
+                 double relative) {
   EXPECT_NEAR(a.volume_m3, b.volume_m3, relative * b.volume_m3);
   const double length = std::cbrt(b.volume_m3);
   EXPECT_LT((a.center_of_mass_m - b.center_of_mass_m).norm(), relative * length)
       << a.center_of_mass_m.transpose() << " vs " << b.center_of_mass_m.transpose();
   const double scale = b.inertia_kg_m2.norm();
-  EXPECT_LT((a.inertia_kg_m2 - b.inertia_kg_m2).norm(), relative * scale) << a.inertia_kg_m2 << "\nvs\n"
-                                                                          << b.inertia_kg_m2;
+  EXPECT_LT((a.inertia_kg_m2 - b.inertia_kg_m2).norm(), relative * scale)
+      << a.inertia_kg_m2 << "\nvs\n"
+      << b.inertia_kg_m2;
 }
 
 TEST(OccMassProperties, OffsetBoxMatchesTheClosedForm) {
   const std::vector<flight::Solid> solids{box({0.3, -0.2, 1.1}, {2.0, 0.5, 0.8})};
-  expect_same(cfd::occ_mass_properties(solids, 50.0), flight::compute_mass_properties(solids, 50.0), 1e-9);
+  expect_same(cfd::occ_mass_properties(solids, 50.0), flight::compute_mass_properties(solids, 50.0),
+              1e-9);
 }
 
 TEST(OccMassProperties, EllipsoidMatchesTheClosedForm) {
   const std::vector<flight::Solid> solids{ellipsoid({-0.4, 0.1, 0.2}, {1.3, 0.7, 0.5})};
   // OCC stretches the sphere into a B-spline solid and integrates it with fixed-order Gauss
   // rules: the volume agrees to 1e-4, the moments of inertia only to about 0.6 %.
-  expect_same(cfd::occ_mass_properties(solids, 400.0), flight::compute_mass_properties(solids, 400.0), 0.01);
+  expect_same(cfd::occ_mass_properties(solids, 400.0),
+              flight::compute_mass_properties(solids, 400.0), 0.01);
 }
 
 TEST(OccMassProperties, TiltedCylinderMatchesTheClosedFormProductsOfInertiaIncluded) {
@@ -69,7 +74,8 @@ TEST(OccMassProperties, DisjointSolidsCombineByTheParallelAxisTheorem) {
   const std::vector<flight::Solid> solids{box({2.0, 0.0, 0.0}, {0.5, 0.5, 0.5}),
                                           ellipsoid({-1.0, 0.5, 0.0}, {0.4, 0.3, 0.2}),
                                           cylinder({0.0, -1.0, 1.0}, 0.1, 1.0, {0.0, 1.0, 1.0})};
-  expect_same(cfd::occ_mass_properties(solids, 20.0), flight::compute_mass_properties(solids, 20.0), 1e-3);
+  expect_same(cfd::occ_mass_properties(solids, 20.0), flight::compute_mass_properties(solids, 20.0),
+              1e-3);
 }
 
 TEST(TetrahedraMassProperties, MeshedBoxIsExact) {
@@ -86,12 +92,13 @@ TEST(TetrahedraMassProperties, MeshedTiltedCylinderConvergesToTheClosedForm) {
 }
 
 TEST(GeometryMassProperties, IsolatedRotorOccIntegralsAgreeWithItsTetrahedra) {
-  const flight::Vehicle vehicle = flight::load_vehicle(isolated_rotor_path, flight::RotorCountRule::one_to_eight);
+  const flight::Vehicle vehicle =
+      flight::load_vehicle(isolated_rotor_path, flight::RotorCountRule::one_to_eight);
   const cfd::GeometryOptions options;
   const flight::MassProperties occ = cfd::geometry_mass_properties(vehicle, options);
   // Blades and hub column only (the file's solids are stand-ins swallowed by the hub).
-  const flight::MassProperties tets =
-      cfd::tetrahedra_mass_properties(cfd::mesh_airframe_solid(vehicle, options, 0.02), vehicle.mass_kg);
+  const flight::MassProperties tets = cfd::tetrahedra_mass_properties(
+      cfd::mesh_airframe_solid(vehicle, options, 0.02), vehicle.mass_kg);
   expect_same(tets, occ, 0.01);
   EXPECT_DOUBLE_EQ(occ.mass_kg, vehicle.mass_kg);
 }

@@ -65,7 +65,8 @@ TEST(MeshTool, RefusesAVehicleFileWithABadKeyNamingFileAndKey) {
 }
 
 TEST(MeshTool, RefusesAnUnknownPreset) {
-  const ToolRun run = run_tool(std::string("--vehicle ") + FLIGHT_SOURCE_DIR "/vehicles/isolated_rotor.json --preset huge --output /tmp/unused");
+  const ToolRun run = run_tool(std::string("--vehicle ") + FLIGHT_SOURCE_DIR
+                               "/vehicles/isolated_rotor.json --preset huge --output /tmp/unused");
   EXPECT_EQ(run.status, 2) << run.output;
   EXPECT_NE(run.output.find("coarse, medium, paper"), std::string::npos) << run.output;
 }
@@ -89,13 +90,16 @@ std::map<std::string, long long> report_cells(const fs::path& report) {
 TEST(MeshTool, IsolatedRotorGivesOneMeshPerZoneWithTheReportedCellCounts) {
   const fs::path dir = scratch_dir("flight_mesh_isolated");
   const std::string vehicle_path = FLIGHT_SOURCE_DIR "/vehicles/isolated_rotor.json";
-  const ToolRun run = run_tool("--vehicle " + vehicle_path + " --preset coarse --output " + dir.string() + " --no-mass-properties");
+  const ToolRun run = run_tool("--vehicle " + vehicle_path + " --preset coarse --output " +
+                               dir.string() + " --no-mass-properties");
   ASSERT_EQ(run.status, 0) << run.output;
   const auto cells = report_cells(dir / "mesh_report.txt");
   ASSERT_EQ(cells.size(), 2u) << run.output;
-  const flight::Vehicle vehicle = flight::load_vehicle(vehicle_path, flight::RotorCountRule::one_to_eight);
+  const flight::Vehicle vehicle =
+      flight::load_vehicle(vehicle_path, flight::RotorCountRule::one_to_eight);
   for (const std::string& zone : cfd::zone_names(vehicle)) {
-    const cfd::Mesh mesh = cfd::read_gmsh((dir / (zone + ".msh")).string(), cfd::vehicle_patch_kinds(vehicle));
+    const cfd::Mesh mesh =
+        cfd::read_gmsh((dir / (zone + ".msh")).string(), cfd::vehicle_patch_kinds(vehicle));
     ASSERT_EQ(mesh.zones.size(), 1u);
     EXPECT_EQ(mesh.zones[0].name, zone);
     EXPECT_EQ(mesh.cell_count(), cells.at(zone)) << zone;

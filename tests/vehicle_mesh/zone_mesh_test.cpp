@@ -33,7 +33,8 @@ std::string scratch_msh(const std::string& stem) {
 // Meshes one zone with the coarse preset, reads it back, removes the file.
 cfd::Mesh coarse_zone_mesh(const flight::Vehicle& vehicle, const std::string& zone) {
   const std::string path = scratch_msh(zone);
-  const cfd::ZoneMeshReport report = cfd::mesh_zone(vehicle, cfd::mesh_preset("coarse"), zone, path);
+  const cfd::ZoneMeshReport report =
+      cfd::mesh_zone(vehicle, cfd::mesh_preset("coarse"), zone, path);
   cfd::Mesh mesh = cfd::read_gmsh(path, cfd::vehicle_patch_kinds(vehicle));
   std::filesystem::remove(path);
   EXPECT_EQ(mesh.cell_count(), report.tetrahedra);
@@ -64,7 +65,8 @@ double total_volume_m3(const cfd::Mesh& mesh) {
 // Sum over the closed boundary of the outward area vectors: zero for a closed domain.
 Eigen::Vector3d boundary_area_sum(const cfd::Mesh& mesh) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (cfd::Index f = mesh.interior_face_count; f < mesh.face_count(); ++f) sum += mesh.face_area_vector[f];
+  for (cfd::Index f = mesh.interior_face_count; f < mesh.face_count(); ++f)
+    sum += mesh.face_area_vector[f];
   return sum;
 }
 
@@ -85,8 +87,9 @@ TEST(IsolatedRotorZone, MeshesIntoAValidMeshWithBladesHubAndInterface) {
   const flight::Propeller& prop = vehicle.propellers.front();
   const double zone_radius_m = cfd::GeometryOptions{}.zone_radius_factor * prop.radius_m;
   const double height_m = cfd::GeometryOptions{}.zone_height_m;
-  const double interface_m2 = 2 * pi * zone_radius_m * height_m +
-                              2 * pi * (zone_radius_m * zone_radius_m - prop.hub_radius_m * prop.hub_radius_m);
+  const double interface_m2 =
+      2 * pi * zone_radius_m * height_m +
+      2 * pi * (zone_radius_m * zone_radius_m - prop.hub_radius_m * prop.hub_radius_m);
   EXPECT_NEAR(patch_area_m2(mesh, "interface_rotor_0"), interface_m2, 0.01 * interface_m2);
 
   // Blade wetted area: span x mean chord x the section's perimeter (a little over two chords)
@@ -97,7 +100,8 @@ TEST(IsolatedRotorZone, MeshesIntoAValidMeshWithBladesHubAndInterface) {
   const double mean_chord_m = 0.5 * (prop.root_chord_m + prop.tip_chord_m);
   const auto section = cfd::naca_section_polygon(cfd::parse_naca_four_digit(prop.section), 400);
   double perimeter = 0.0;  // [chord]
-  for (std::size_t k = 0; k < section.size(); ++k) perimeter += (section[(k + 1) % section.size()] - section[k]).norm();
+  for (std::size_t k = 0; k < section.size(); ++k)
+    perimeter += (section[(k + 1) % section.size()] - section[k]).norm();
   const double root_pitch_rad = (prop.collective_deg + prop.root_twist_deg) * pi / 180.0;
   double root_strip_m2 = 0.0;
   const int steps = 1000;
@@ -108,7 +112,8 @@ TEST(IsolatedRotorZone, MeshesIntoAValidMeshWithBladesHubAndInterface) {
     root_strip_m2 += 2.0 * (rh - std::sqrt(rh * rh - u * u)) * prop.root_chord_m / steps;
   }
   const double tip_m2 = 0.685 * 0.12 * prop.tip_chord_m * prop.tip_chord_m;
-  const double blades_m2 = prop.blade_count * (perimeter * span_m * mean_chord_m + root_strip_m2 + tip_m2);
+  const double blades_m2 =
+      prop.blade_count * (perimeter * span_m * mean_chord_m + root_strip_m2 + tip_m2);
   EXPECT_GT(perimeter, 2.0);
   EXPECT_NEAR(patch_area_m2(mesh, "blades_0"), blades_m2, 0.02 * blades_m2);
   // And roughly span x chord x 2 per blade.
@@ -120,8 +125,9 @@ TEST(IsolatedRotorZone, MeshesIntoAValidMeshWithBladesHubAndInterface) {
   const double t = 0.12;
   const double c0 = prop.root_chord_m, c1 = prop.tip_chord_m;
   const double blade_m3 = 0.685 * t * span_m * (c0 * c0 + c0 * c1 + c1 * c1) / 3.0;
-  const double fluid_m3 = pi * height_m * (zone_radius_m * zone_radius_m - prop.hub_radius_m * prop.hub_radius_m) -
-                          prop.blade_count * blade_m3;
+  const double fluid_m3 =
+      pi * height_m * (zone_radius_m * zone_radius_m - prop.hub_radius_m * prop.hub_radius_m) -
+      prop.blade_count * blade_m3;
   EXPECT_NEAR(total_volume_m3(mesh), fluid_m3, 0.005 * fluid_m3);
 }
 
@@ -138,7 +144,11 @@ TEST(IsolatedRotorZone, BladesFaceTheirMotionWithTheLeadingEdgeUpAtTheFilePitch)
     const Eigen::Vector3d c = mesh.face_centroid[f];
     if (c.x() < 0.37 || c.x() > 0.43) continue;
     const double a = mesh.face_area_vector[f].norm();
-    w += a; wz += a * c.z(); wy += a * c.y(); wzz += a * c.z() * c.z(); wzy += a * c.z() * c.y();
+    w += a;
+    wz += a * c.z();
+    wy += a * c.y();
+    wzz += a * c.z() * c.z();
+    wzy += a * c.z() * c.y();
   }
   ASSERT_GT(w, 0.0);
   const double mean_z = wz / w;
@@ -146,7 +156,8 @@ TEST(IsolatedRotorZone, BladesFaceTheirMotionWithTheLeadingEdgeUpAtTheFilePitch)
   const flight::Propeller& prop = vehicle.propellers.front();
   const double fraction = (0.4 - prop.hub_radius_m) / (prop.radius_m - prop.hub_radius_m);
   const double pitch_rad = (prop.collective_deg + prop.root_twist_deg +
-                            fraction * (prop.tip_twist_deg - prop.root_twist_deg)) * pi / 180.0;
+                            fraction * (prop.tip_twist_deg - prop.root_twist_deg)) *
+                           pi / 180.0;
   EXPECT_NEAR(slope, -std::tan(pitch_rad), 0.05);  // trailing edge (+z) lower (-y)
   EXPECT_GT(mean_z, 0.0);  // most of the chord lies behind the quarter-chord pitch axis
 }
@@ -159,7 +170,7 @@ TEST(IsolatedRotorFuselageZone, IsTheFarFieldSphereMinusTheRotorZone) {
   ASSERT_NE(find_patch(mesh, "farfield"), nullptr);
   EXPECT_EQ(find_patch(mesh, "farfield")->kind, cfd::BoundaryKind::far_field);
   ASSERT_NE(find_patch(mesh, "interface_rotor_0"), nullptr);
-  ASSERT_NE(find_patch(mesh, "hub_0"), nullptr);  // the hub column's ends
+  ASSERT_NE(find_patch(mesh, "hub_0"), nullptr);     // the hub column's ends
   EXPECT_EQ(find_patch(mesh, "fuselage"), nullptr);  // no airframe outside the rotor zone
   EXPECT_LT(boundary_area_sum(mesh).norm(), 1e-7);
 
@@ -167,9 +178,11 @@ TEST(IsolatedRotorFuselageZone, IsTheFarFieldSphereMinusTheRotorZone) {
   const flight::Propeller& prop = vehicle.propellers.front();
   const double zone_radius_m = options.zone_radius_factor * prop.radius_m;
   const double far_m = 0.5 * options.farfield_diameter_per_length * vehicle.reference_length_m;
-  EXPECT_NEAR(patch_area_m2(mesh, "hub_0"), 2 * pi * prop.hub_radius_m * prop.hub_radius_m, 0.04 * 0.0628);
-  const double interface_m2 = 2 * pi * zone_radius_m * options.zone_height_m +
-                              2 * pi * (zone_radius_m * zone_radius_m - prop.hub_radius_m * prop.hub_radius_m);
+  EXPECT_NEAR(patch_area_m2(mesh, "hub_0"), 2 * pi * prop.hub_radius_m * prop.hub_radius_m,
+              0.04 * 0.0628);
+  const double interface_m2 =
+      2 * pi * zone_radius_m * options.zone_height_m +
+      2 * pi * (zone_radius_m * zone_radius_m - prop.hub_radius_m * prop.hub_radius_m);
   EXPECT_NEAR(patch_area_m2(mesh, "interface_rotor_0"), interface_m2, 0.01 * interface_m2);
   // Far field: a polyhedron inscribed in the sphere, a little smaller than 4 pi R^2.
   const double sphere_m2 = 4 * pi * far_m * far_m;
@@ -185,11 +198,13 @@ TEST(Sd03LowerRotorZone, TouchesItsUpperPartnerAtTheCommonPlane) {
   ASSERT_NE(find_patch(mesh, "interface_rotor_1_rotor_0"), nullptr);
   const flight::Propeller& prop = vehicle.propellers.front();
   const double zone_radius_m = cfd::GeometryOptions{}.zone_radius_factor * prop.radius_m;
-  const double common_m2 = pi * (zone_radius_m * zone_radius_m - prop.hub_radius_m * prop.hub_radius_m);
+  const double common_m2 =
+      pi * (zone_radius_m * zone_radius_m - prop.hub_radius_m * prop.hub_radius_m);
   EXPECT_NEAR(patch_area_m2(mesh, "interface_rotor_1_rotor_0"), common_m2, 0.01 * common_m2);
   // The common plane lies halfway between the hubs (body frame: origin at the centre of mass).
   const cfd::Patch& common = *find_patch(mesh, "interface_rotor_1_rotor_0");
-  const double plane_y_m = 0.5 * (vehicle.rotor_position_body(0).y() + vehicle.rotor_position_body(1).y());
+  const double plane_y_m =
+      0.5 * (vehicle.rotor_position_body(0).y() + vehicle.rotor_position_body(1).y());
   for (cfd::Index f = common.first_face; f < common.first_face + common.face_count; ++f)
     ASSERT_NEAR(mesh.face_centroid[f].y(), plane_y_m, 1e-6);
 }
@@ -221,13 +236,18 @@ TEST(Sd03FuselageZone, HasTheWallsFarFieldAndOneInterfacePerRotorZone) {
   // arm footprint of about 0.01 m^2 on the lower zones).
   const flight::Propeller& prop = vehicle.propellers.front();
   const double zone_radius_m = cfd::GeometryOptions{}.zone_radius_factor * prop.radius_m;
-  const double interface_m2 = 2 * pi * zone_radius_m * 0.3 +
-                              pi * (zone_radius_m * zone_radius_m - prop.hub_radius_m * prop.hub_radius_m);
+  const double interface_m2 =
+      2 * pi * zone_radius_m * 0.3 +
+      pi * (zone_radius_m * zone_radius_m - prop.hub_radius_m * prop.hub_radius_m);
   for (int i = 0; i < 8; ++i)
-    EXPECT_NEAR(patch_area_m2(mesh, "interface_rotor_" + std::to_string(i)), interface_m2, 0.01 * interface_m2) << i;
+    EXPECT_NEAR(patch_area_m2(mesh, "interface_rotor_" + std::to_string(i)), interface_m2,
+                0.01 * interface_m2)
+        << i;
   for (int i = 0; i < 8; ++i)
-    EXPECT_NEAR(patch_area_m2(mesh, "hub_" + std::to_string(i)), pi * prop.hub_radius_m * prop.hub_radius_m,
-                0.05 * pi * prop.hub_radius_m * prop.hub_radius_m) << i;
+    EXPECT_NEAR(patch_area_m2(mesh, "hub_" + std::to_string(i)),
+                pi * prop.hub_radius_m * prop.hub_radius_m,
+                0.05 * pi * prop.hub_radius_m * prop.hub_radius_m)
+        << i;
   // The fuselage wall: at least the ellipsoid's surface (Thomsen's formula, 8.32 m^2, less
   // the small attachments), at most the sum of all non-propeller solids' surfaces (14.3 m^2).
   EXPECT_GT(patch_area_m2(mesh, "fuselage"), 8.0);
@@ -255,7 +275,10 @@ TEST(RotorZones, CoaxialPairsEndAtTheirCommonPlaneAndOthersAtHalfTheZoneHeight) 
     const cfd::RotorZone& lower = zones[2 * unit + 1];
     EXPECT_EQ(upper.partner_below, static_cast<int>(2 * unit + 1));
     EXPECT_EQ(lower.partner_above, static_cast<int>(2 * unit));
-    EXPECT_NEAR((upper.hub_m + upper.lower_m * upper.axis - (lower.hub_m + lower.upper_m * lower.axis)).norm(), 0.0, 1e-12);
+    EXPECT_NEAR(
+        (upper.hub_m + upper.lower_m * upper.axis - (lower.hub_m + lower.upper_m * lower.axis))
+            .norm(),
+        0.0, 1e-12);
     EXPECT_DOUBLE_EQ(upper.upper_m, 0.15);
     EXPECT_DOUBLE_EQ(lower.lower_m, -0.15);
   }

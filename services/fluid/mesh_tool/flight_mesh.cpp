@@ -10,10 +10,10 @@
 // The vehicle file is read through flight::load_vehicle (1..8 rotors), which refuses bad files
 // naming the file, the key and what was expected; the exit status is then 2.
 
-#include <CLI/CLI.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -59,7 +59,8 @@ struct Child {
 
 // In the child: mesh, write one report line (or the error) to the pipe, exit.
 [[noreturn]] void mesh_in_child(const flight::Vehicle& vehicle, const cfd::MeshPreset& preset,
-                                const std::string& zone, const std::string& msh_path, int write_fd) {
+                                const std::string& zone, const std::string& msh_path,
+                                int write_fd) {
   std::ostringstream line;
   int status = 0;
   try {
@@ -96,22 +97,27 @@ std::string finish_child(const Child& child) {
   std::string text;
   char buffer[512];
   ssize_t n = 0;
-  while ((n = ::read(child.read_fd, buffer, sizeof buffer)) > 0) text.append(buffer, static_cast<std::size_t>(n));
+  while ((n = ::read(child.read_fd, buffer, sizeof buffer)) > 0)
+    text.append(buffer, static_cast<std::size_t>(n));
   ::close(child.read_fd);
   int status = 0;
   ::waitpid(child.pid, &status, 0);
   if (text.empty() && WIFSIGNALED(status))
     text = "error the meshing process crashed (signal " + std::to_string(WTERMSIG(status)) +
            "; Gmsh 4.8 does this on some size combinations, try other sizes)";
-  if (text.empty()) text = "error the meshing process ended without a report (status " + std::to_string(status) + ")";
+  if (text.empty())
+    text =
+        "error the meshing process ended without a report (status " + std::to_string(status) + ")";
   return text;
 }
 
-cfd::ZoneMeshReport parse_report(const std::string& zone, const std::string& msh_path, const std::string& line) {
+cfd::ZoneMeshReport parse_report(const std::string& zone, const std::string& msh_path,
+                                 const std::string& line) {
   std::istringstream in(line);
   std::string word;
   in >> word;
-  if (word != "ok") throw std::runtime_error(zone + ": " + line.substr(std::min<std::size_t>(line.size(), 6)));
+  if (word != "ok")
+    throw std::runtime_error(zone + ": " + line.substr(std::min<std::size_t>(line.size(), 6)));
   cfd::ZoneMeshReport r;
   r.zone = zone;
   r.msh_path = msh_path;
@@ -119,25 +125,30 @@ cfd::ZoneMeshReport parse_report(const std::string& zone, const std::string& msh
   return r;
 }
 
-std::vector<cfd::ZoneMeshReport> mesh_all(const flight::Vehicle& vehicle, const cfd::MeshPreset& preset,
-                                          const std::vector<std::string>& zones, const std::string& dir, int jobs) {
+std::vector<cfd::ZoneMeshReport> mesh_all(const flight::Vehicle& vehicle,
+                                          const cfd::MeshPreset& preset,
+                                          const std::vector<std::string>& zones,
+                                          const std::string& dir, int jobs) {
   std::vector<cfd::ZoneMeshReport> reports;
   std::vector<Child> running;
   std::size_t next = 0;
   std::string first_error;
   while (next < zones.size() || !running.empty()) {
     while (next < zones.size() && static_cast<int>(running.size()) < jobs) {
-      running.push_back(start_child(vehicle, preset, zones[next], dir + "/" + zones[next] + ".msh"));
+      running.push_back(
+          start_child(vehicle, preset, zones[next], dir + "/" + zones[next] + ".msh"));
       ++next;
     }
     const Child child = running.front();
     running.erase(running.begin());
     try {
-      reports.push_back(parse_report(child.zone, dir + "/" + child.zone + ".msh", finish_child(child)));
+      reports.push_back(
+          parse_report(child.zone, dir + "/" + child.zone + ".msh", finish_child(child)));
       const auto& r = reports.back();
-      std::cout << std::left << std::setw(16) << r.zone << std::right << std::setw(10) << r.tetrahedra
-                << std::setw(12) << r.boundary_triangles << std::fixed << std::setprecision(2)
-                << std::setw(10) << r.geometry_seconds << std::setw(10) << r.mesh_seconds << '\n'
+      std::cout << std::left << std::setw(16) << r.zone << std::right << std::setw(10)
+                << r.tetrahedra << std::setw(12) << r.boundary_triangles << std::fixed
+                << std::setprecision(2) << std::setw(10) << r.geometry_seconds << std::setw(10)
+                << r.mesh_seconds << '\n'
                 << std::flush;
     } catch (const std::exception& e) {
       if (first_error.empty()) first_error = e.what();
@@ -160,7 +171,8 @@ void check_meshes(std::ostream& out, const flight::Vehicle& vehicle,
         << " faces, volume " << std::setprecision(4) << volume_m3 << " m^3; patches:";
     for (const cfd::Patch& p : mesh.patches) {
       double area_m2 = 0.0;
-      for (cfd::Index f = p.first_face; f < p.first_face + p.face_count; ++f) area_m2 += mesh.face_area_vector[f].norm();
+      for (cfd::Index f = p.first_face; f < p.first_face + p.face_count; ++f)
+        area_m2 += mesh.face_area_vector[f].norm();
       out << ' ' << p.name << " (" << p.face_count << " faces, " << area_m2 << " m^2)";
     }
     out << '\n';
@@ -169,16 +181,18 @@ void check_meshes(std::ostream& out, const flight::Vehicle& vehicle,
 
 void print_matrix(std::ostream& out, const Eigen::Matrix3d& m) {
   for (int r = 0; r < 3; ++r)
-    out << "    [" << std::setw(10) << m(r, 0) << ' ' << std::setw(10) << m(r, 1) << ' ' << std::setw(10)
-        << m(r, 2) << "]\n";
+    out << "    [" << std::setw(10) << m(r, 0) << ' ' << std::setw(10) << m(r, 1) << ' '
+        << std::setw(10) << m(r, 2) << "]\n";
 }
 
-void print_mass_properties(std::ostream& out, const flight::Vehicle& vehicle, const cfd::MeshPreset& preset) {
+void print_mass_properties(std::ostream& out, const flight::Vehicle& vehicle,
+                           const cfd::MeshPreset& preset) {
   const flight::MassProperties geometry = cfd::geometry_mass_properties(vehicle, preset.geometry);
   const flight::MassProperties& simple = vehicle.mass_properties;
   out << std::fixed << std::setprecision(4) << "mass properties at " << vehicle.mass_kg
-      << " kg (geometry frame):\n  meshed airframe: volume " << geometry.volume_m3 << " m^3, centre of mass ["
-      << geometry.center_of_mass_m.transpose() << "] m, inertia [kg m^2]:\n";
+      << " kg (geometry frame):\n  meshed airframe: volume " << geometry.volume_m3
+      << " m^3, centre of mass [" << geometry.center_of_mass_m.transpose()
+      << "] m, inertia [kg m^2]:\n";
   print_matrix(out, geometry.inertia_kg_m2);
   out << "  simple solids:   volume " << simple.volume_m3 << " m^3, centre of mass ["
       << simple.center_of_mass_m.transpose() << "] m, inertia [kg m^2]:\n";
@@ -186,32 +200,37 @@ void print_mass_properties(std::ostream& out, const flight::Vehicle& vehicle, co
 }
 
 int run(const Options& o) {
-  const flight::Vehicle vehicle = flight::load_vehicle(o.vehicle_path, flight::RotorCountRule::one_to_eight);
+  const flight::Vehicle vehicle =
+      flight::load_vehicle(o.vehicle_path, flight::RotorCountRule::one_to_eight);
   cfd::MeshPreset preset = cfd::mesh_preset(o.preset);
   apply_overrides(o.size_overrides, preset.sizes);
   std::vector<std::string> zones = o.zones.empty() ? cfd::zone_names(vehicle) : o.zones;
   cfd::rotor_zones(vehicle, preset.geometry);  // refuses overlapping zones before any meshing
   std::filesystem::create_directories(o.output_dir);
-  std::cout << "flight_mesh: " << vehicle.name << " (" << o.vehicle_path << "), preset " << preset.name
-            << " (sizes [m]: blades " << preset.sizes.blade_m << ", hubs " << preset.sizes.hub_m << ", interfaces "
-            << preset.sizes.rotor_zone_m << ", fuselage " << preset.sizes.fuselage_m << ", far field "
-            << preset.sizes.farfield_m << ")"
-            << ", " << zones.size() << " zones, " << o.jobs << " at a time, into " << o.output_dir << "/\n"
-            << std::left << std::setw(16) << "zone" << std::right << std::setw(10) << "tets" << std::setw(12)
-            << "triangles" << std::setw(10) << "occ [s]" << std::setw(10) << "mesh [s]" << '\n';
+  std::cout << "flight_mesh: " << vehicle.name << " (" << o.vehicle_path << "), preset "
+            << preset.name << " (sizes [m]: blades " << preset.sizes.blade_m << ", hubs "
+            << preset.sizes.hub_m << ", interfaces " << preset.sizes.rotor_zone_m << ", fuselage "
+            << preset.sizes.fuselage_m << ", far field " << preset.sizes.farfield_m << ")"
+            << ", " << zones.size() << " zones, " << o.jobs << " at a time, into " << o.output_dir
+            << "/\n"
+            << std::left << std::setw(16) << "zone" << std::right << std::setw(10) << "tets"
+            << std::setw(12) << "triangles" << std::setw(10) << "occ [s]" << std::setw(10)
+            << "mesh [s]" << '\n';
   const auto reports = mesh_all(vehicle, preset, zones, o.output_dir, o.jobs);
   long long total = 0;
   double mesh_seconds = 0.0;
   std::ofstream report_file(o.output_dir + "/mesh_report.txt");
-  report_file << "# vehicle " << o.vehicle_path << " preset " << preset.name << "\n# zone tetrahedra boundary_triangles geometry_s mesh_s file\n";
+  report_file << "# vehicle " << o.vehicle_path << " preset " << preset.name
+              << "\n# zone tetrahedra boundary_triangles geometry_s mesh_s file\n";
   for (const auto& r : reports) {
     total += r.tetrahedra;
     mesh_seconds += r.geometry_seconds + r.mesh_seconds;
-    report_file << r.zone << ' ' << r.tetrahedra << ' ' << r.boundary_triangles << ' ' << r.geometry_seconds
-                << ' ' << r.mesh_seconds << ' ' << r.msh_path << '\n';
+    report_file << r.zone << ' ' << r.tetrahedra << ' ' << r.boundary_triangles << ' '
+                << r.geometry_seconds << ' ' << r.mesh_seconds << ' ' << r.msh_path << '\n';
   }
   std::cout << std::left << std::setw(16) << "total" << std::right << std::setw(10) << total
-            << "   (sum of zone wall times " << std::fixed << std::setprecision(1) << mesh_seconds << " s)\n";
+            << "   (sum of zone wall times " << std::fixed << std::setprecision(1) << mesh_seconds
+            << " s)\n";
   if (o.check) check_meshes(std::cout, vehicle, reports);
   if (o.mass_properties) print_mass_properties(std::cout, vehicle, preset);
   return 0;
@@ -220,22 +239,32 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"flight_mesh: mesh a vehicle file into one MSH 4.1 file per zone (fuselage zone, rotor zones)"};
+  CLI::App app{
+      "flight_mesh: mesh a vehicle file into one MSH 4.1 file per zone (fuselage zone, rotor "
+      "zones)"};
   Options o;
   app.add_option("--vehicle", o.vehicle_path, "vehicle file (vehicles/*.json)")->required();
   std::string presets;
   for (const auto& name : cfd::mesh_preset_names()) presets += (presets.empty() ? "" : ", ") + name;
   app.add_option("--preset", o.preset, "mesh size preset: " + presets)->capture_default_str();
-  app.add_option("--output", o.output_dir, "output folder for <zone>.msh and mesh_report.txt")->required();
+  app.add_option("--output", o.output_dir, "output folder for <zone>.msh and mesh_report.txt")
+      ->required();
   app.add_option("--zone", o.zones, "only these zones (fuselage_zone, rotor_0 ...); default all");
-  app.add_option("--jobs", o.jobs, "zones meshed at the same time")->check(CLI::Range(1, 64))->capture_default_str();
-  app.add_flag("!--no-mass-properties", o.mass_properties, "skip the mass properties of the meshed airframe");
+  app.add_option("--jobs", o.jobs, "zones meshed at the same time")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  app.add_flag("!--no-mass-properties", o.mass_properties,
+               "skip the mass properties of the meshed airframe");
   app.add_flag("--check", o.check, "read every zone back into a cfd::Mesh and list its patches");
-  app.add_option("--blade-size", o.size_overrides.blade_m, "override: element size on the blades [m]");
+  app.add_option("--blade-size", o.size_overrides.blade_m,
+                 "override: element size on the blades [m]");
   app.add_option("--hub-size", o.size_overrides.hub_m, "override: element size on the hubs [m]");
-  app.add_option("--interface-size", o.size_overrides.rotor_zone_m, "override: element size on the rotor zone boundaries [m]");
-  app.add_option("--fuselage-size", o.size_overrides.fuselage_m, "override: element size on the fuselage [m]");
-  app.add_option("--farfield-size", o.size_overrides.farfield_m, "override: element size on the far-field sphere [m]");
+  app.add_option("--interface-size", o.size_overrides.rotor_zone_m,
+                 "override: element size on the rotor zone boundaries [m]");
+  app.add_option("--fuselage-size", o.size_overrides.fuselage_m,
+                 "override: element size on the fuselage [m]");
+  app.add_option("--farfield-size", o.size_overrides.farfield_m,
+                 "override: element size on the far-field sphere [m]");
   CLI11_PARSE(app, argc, argv);
   try {
     return run(o);

@@ -3,9 +3,9 @@
 #include "cfd/vehicle_geometry.hpp"
 
 #include <gmsh.h>
+#include <unistd.h>
 
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -15,7 +15,6 @@
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace cfd {
 namespace {
@@ -69,8 +68,8 @@ std::vector<int> volume_tags(const DimTags& dim_tags) {
 // --- Simple solids ---------------------------------------------------------------------
 
 int add_cylinder(const Eigen::Vector3d& base_m, const Eigen::Vector3d& along_m, double radius_m) {
-  return gmsh::model::occ::addCylinder(base_m.x(), base_m.y(), base_m.z(), along_m.x(),
-                                       along_m.y(), along_m.z(), radius_m);
+  return gmsh::model::occ::addCylinder(base_m.x(), base_m.y(), base_m.z(), along_m.x(), along_m.y(),
+                                       along_m.z(), radius_m);
 }
 
 // A file solid, shifted by -origin_m (to the body frame when origin_m is the centre of mass).
@@ -85,8 +84,8 @@ int add_solid(const Solid& solid, const Eigen::Vector3d& origin_m) {
     case Solid::Kind::ellipsoid: {
       // A unit sphere stretched by the semi-axes (OCC turns it into a B-spline solid).
       const int tag = gmsh::model::occ::addSphere(c.x(), c.y(), c.z(), 1.0);
-      gmsh::model::occ::dilate({{3, tag}}, c.x(), c.y(), c.z(), solid.size_m.x(),
-                               solid.size_m.y(), solid.size_m.z());
+      gmsh::model::occ::dilate({{3, tag}}, c.x(), c.y(), c.z(), solid.size_m.x(), solid.size_m.y(),
+                               solid.size_m.z());
       return tag;
     }
     case Solid::Kind::cylinder: {
@@ -118,8 +117,8 @@ bool is_propeller_stand_in(const Solid& solid, const Vehicle& vehicle) {
     const Eigen::Vector3d offset = solid.center_m - rotor.position_m;
     const bool at_hub = (offset - offset.dot(rotor.axis) * rotor.axis).norm() < 1e-3 &&
                         std::abs(offset.dot(rotor.axis)) < 1e-3;
-    const bool propeller_sized = std::abs(solid.size_m.x() - propeller.radius_m) <
-                                 0.1 * propeller.radius_m;
+    const bool propeller_sized =
+        std::abs(solid.size_m.x() - propeller.radius_m) < 0.1 * propeller.radius_m;
     if (coaxial && at_hub && propeller_sized) return true;
   }
   return false;
@@ -163,9 +162,10 @@ double blade_root_station_m(const Propeller& propeller, const std::vector<Eigen:
                             double pitch_rad) {
   double tangential_extent = 0.0;  // [m] largest offset from the pitch axis along the motion
   for (const Eigen::Vector2d& p : unit)
-    tangential_extent = std::max(
-        tangential_extent, std::abs(((p.x() - 0.25) * std::cos(pitch_rad) - p.y() * std::sin(pitch_rad)) *
-                                    propeller.root_chord_m));
+    tangential_extent =
+        std::max(tangential_extent,
+                 std::abs(((p.x() - 0.25) * std::cos(pitch_rad) - p.y() * std::sin(pitch_rad)) *
+                          propeller.root_chord_m));
   const double inside = 0.9 * propeller.hub_radius_m;
   return std::sqrt(std::max(0.0, inside * inside - tangential_extent * tangential_extent));
 }
@@ -177,7 +177,8 @@ std::vector<Eigen::Vector3d> station_points(const std::vector<Eigen::Vector2d>& 
                                             double radius_m, double chord_m, double pitch_rad) {
   const Eigen::Vector3d chordwise =
       -(std::cos(pitch_rad) * frame.motion + std::sin(pitch_rad) * frame.axis);
-  const Eigen::Vector3d normal = std::cos(pitch_rad) * frame.axis - std::sin(pitch_rad) * frame.motion;
+  const Eigen::Vector3d normal =
+      std::cos(pitch_rad) * frame.axis - std::sin(pitch_rad) * frame.motion;
   std::vector<Eigen::Vector3d> points;
   for (const Eigen::Vector2d& p : unit)
     points.push_back(hub_m + radius_m * frame.span + (p.x() - 0.25) * chord_m * chordwise +
@@ -204,18 +205,20 @@ std::vector<BladeStation> blade_stations(const Propeller& propeller,
                                          const GeometryOptions& options) {
   const auto pitch_at = [&](double fraction) {
     return (propeller.collective_deg + propeller.root_twist_deg +
-            fraction * (propeller.tip_twist_deg - propeller.root_twist_deg)) * pi / 180.0;
+            fraction * (propeller.tip_twist_deg - propeller.root_twist_deg)) *
+           pi / 180.0;
   };
   std::vector<BladeStation> stations;
   const double root_pitch = pitch_at(0.0);
-  stations.push_back({blade_root_station_m(propeller, unit, root_pitch), propeller.root_chord_m,
-                      root_pitch});
+  stations.push_back(
+      {blade_root_station_m(propeller, unit, root_pitch), propeller.root_chord_m, root_pitch});
   const int count = std::max(2, options.span_stations);
   for (int k = 0; k < count; ++k) {
     const double fraction = static_cast<double>(k) / (count - 1);
-    stations.push_back({propeller.hub_radius_m + fraction * (propeller.radius_m - propeller.hub_radius_m),
-                        propeller.root_chord_m + fraction * (propeller.tip_chord_m - propeller.root_chord_m),
-                        pitch_at(fraction)});
+    stations.push_back(
+        {propeller.hub_radius_m + fraction * (propeller.radius_m - propeller.hub_radius_m),
+         propeller.root_chord_m + fraction * (propeller.tip_chord_m - propeller.root_chord_m),
+         pitch_at(fraction)});
   }
   return stations;
 }
@@ -228,7 +231,8 @@ int add_blade(const Vehicle& vehicle, const Rotor& rotor, const Eigen::Vector3d&
   const BladeFrame frame = blade_frame(rotor, blade, propeller.blade_count);
   std::vector<int> wires;
   for (const BladeStation& s : blade_stations(propeller, unit, options))
-    wires.push_back(add_polygon_wire(station_points(unit, frame, hub_m, s.radius_m, s.chord_m, s.pitch_rad)));
+    wires.push_back(
+        add_polygon_wire(station_points(unit, frame, hub_m, s.radius_m, s.chord_m, s.pitch_rad)));
   DimTags out;
   gmsh::model::occ::addThruSections(wires, out, -1, /*makeSolid=*/true, /*makeRuled=*/true);
   const auto tags = volume_tags(out);
@@ -245,8 +249,8 @@ struct RotorSolids {
   std::vector<int> blades;
 };
 
-RotorSolids add_rotor_solids(const Vehicle& vehicle, std::size_t rotor_index,
-                             const RotorZone& zone, const GeometryOptions& options) {
+RotorSolids add_rotor_solids(const Vehicle& vehicle, std::size_t rotor_index, const RotorZone& zone,
+                             const GeometryOptions& options) {
   const Rotor& rotor = vehicle.rotors[rotor_index];
   const Propeller& propeller = vehicle.propeller_of(rotor);
   RotorSolids solids;
@@ -278,15 +282,17 @@ double bounding_radius_m(const RotorZone& z) {
 void require_separate_zones(const Vehicle& vehicle, const std::vector<RotorZone>& zones) {
   for (std::size_t i = 0; i < zones.size(); ++i)
     for (std::size_t j = i + 1; j < zones.size(); ++j) {
-      if (zones[i].partner_above == static_cast<int>(j) || zones[i].partner_below == static_cast<int>(j))
+      if (zones[i].partner_above == static_cast<int>(j) ||
+          zones[i].partner_below == static_cast<int>(j))
         continue;
       const double distance = (zones[i].hub_m - zones[j].hub_m).norm();
       if (distance < bounding_radius_m(zones[i]) + bounding_radius_m(zones[j]))
         throw std::invalid_argument(
             vehicle.source_file + ": the rotor zones of \"" + vehicle.rotors[i].name + "\" and \"" +
             vehicle.rotors[j].name + "\" may overlap (hubs " + format(distance) +
-            " m apart, zones of bounding radius " + format(bounding_radius_m(zones[i])) + " m and " +
-            format(bounding_radius_m(zones[j])) + " m); only the two zones of a coaxial unit may touch");
+            " m apart, zones of bounding radius " + format(bounding_radius_m(zones[i])) +
+            " m and " + format(bounding_radius_m(zones[j])) +
+            " m); only the two zones of a coaxial unit may touch");
     }
 }
 
@@ -299,12 +305,14 @@ void require_blades_inside(const Vehicle& vehicle, std::size_t rotor_index, cons
                                          options.section_points_per_side);
   const BladeFrame frame = blade_frame(rotor, 0, propeller.blade_count);
   for (const BladeStation& s : blade_stations(propeller, unit, options))
-    for (const Eigen::Vector3d& p : station_points(unit, frame, Eigen::Vector3d::Zero(), s.radius_m, s.chord_m, s.pitch_rad)) {
+    for (const Eigen::Vector3d& p :
+         station_points(unit, frame, Eigen::Vector3d::Zero(), s.radius_m, s.chord_m, s.pitch_rad)) {
       const double axial = p.dot(zone.axis);
       if (axial <= zone.lower_m || axial >= zone.upper_m)
         throw std::invalid_argument(vehicle.source_file + ": the blades of rotor \"" + rotor.name +
-                                    "\" reach " + format(axial) + " m along the axis, outside its zone [" +
-                                    format(zone.lower_m) + ", " + format(zone.upper_m) + "] m");
+                                    "\" reach " + format(axial) +
+                                    " m along the axis, outside its zone [" + format(zone.lower_m) +
+                                    ", " + format(zone.upper_m) + "] m");
     }
   if (propeller.radius_m >= zone.radius_m)
     throw std::invalid_argument(vehicle.source_file + ": rotor \"" + rotor.name +
@@ -350,10 +358,13 @@ enum class ZoneFace { none, lateral, lower_cap, upper_cap };
 ZoneFace zone_face_of(const Eigen::Vector3d& p, const RotorZone& zone) {
   const auto [axial, radial] = in_zone_coordinates(p, zone);
   const double tol = geometry_tolerance_m;
-  if (std::abs(radial - zone.radius_m) < tol && axial > zone.lower_m - tol && axial < zone.upper_m + tol)
+  if (std::abs(radial - zone.radius_m) < tol && axial > zone.lower_m - tol &&
+      axial < zone.upper_m + tol)
     return ZoneFace::lateral;
-  if (radial < zone.radius_m + tol && std::abs(axial - zone.lower_m) < tol) return ZoneFace::lower_cap;
-  if (radial < zone.radius_m + tol && std::abs(axial - zone.upper_m) < tol) return ZoneFace::upper_cap;
+  if (radial < zone.radius_m + tol && std::abs(axial - zone.lower_m) < tol)
+    return ZoneFace::lower_cap;
+  if (radial < zone.radius_m + tol && std::abs(axial - zone.upper_m) < tol)
+    return ZoneFace::upper_cap;
   return ZoneFace::none;
 }
 
@@ -372,9 +383,11 @@ std::string rotor_zone_patch(int surface, int rotor, const RotorZone& zone, doub
     case ZoneFace::lateral:
       return interface_name(rotor);
     case ZoneFace::lower_cap:
-      return zone.partner_below >= 0 ? pair_interface_name(rotor, zone.partner_below) : interface_name(rotor);
+      return zone.partner_below >= 0 ? pair_interface_name(rotor, zone.partner_below)
+                                     : interface_name(rotor);
     case ZoneFace::upper_cap:
-      return zone.partner_above >= 0 ? pair_interface_name(rotor, zone.partner_above) : interface_name(rotor);
+      return zone.partner_above >= 0 ? pair_interface_name(rotor, zone.partner_above)
+                                     : interface_name(rotor);
     case ZoneFace::none:
       break;
   }
@@ -393,8 +406,11 @@ std::string fuselage_zone_patch(int surface, const std::vector<RotorZone>& zones
     if (face == ZoneFace::none) continue;
     // An end of the hub column that no airframe continues is a wall, not an interface.
     const bool cap = face != ZoneFace::lateral;
-    if (cap && bounding_box_radial_extent_m(surface, zones[i]) < zones[i].radius_m - geometry_tolerance_m &&
-        bounding_box_radial_extent_m(surface, zones[i]) < std::sqrt(3.0) * hub_radii_m[i] + geometry_tolerance_m)
+    if (cap &&
+        bounding_box_radial_extent_m(surface, zones[i]) <
+            zones[i].radius_m - geometry_tolerance_m &&
+        bounding_box_radial_extent_m(surface, zones[i]) <
+            std::sqrt(3.0) * hub_radii_m[i] + geometry_tolerance_m)
       return hub_name(static_cast<int>(i));
     return interface_name(static_cast<int>(i));
   }
@@ -429,7 +445,8 @@ void set_sizes(const std::map<std::string, std::vector<int>>& by_name,
     gmsh::model::getBoundary(faces, points, false, false, /*recursive=*/true);
     by_size.emplace_back(size_of(name), points);
   }
-  std::sort(by_size.begin(), by_size.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::sort(by_size.begin(), by_size.end(),
+            [](const auto& a, const auto& b) { return a.first > b.first; });
   for (const auto& [size, points] : by_size) gmsh::model::mesh::setSize(points, size);
 }
 
@@ -441,10 +458,10 @@ double patch_size(const std::string& name, const MeshSizes& sizes) {
   return sizes.rotor_zone_m;  // interfaces
 }
 
-long long element_count(int dim, int element_type) {
+// Elements of one Gmsh type in the whole model (4: 4-node tetrahedron, 2: 3-node triangle).
+long long element_count(int gmsh_element_type) {
   std::vector<std::size_t> tags, nodes;
-  gmsh::model::mesh::getElementsByType(element_type, tags, nodes, -1);
-  (void)dim;
+  gmsh::model::mesh::getElementsByType(gmsh_element_type, tags, nodes, -1);
   return static_cast<long long>(tags.size());
 }
 
@@ -467,8 +484,8 @@ void mesh_and_write(int volume, const std::string& zone,
     throw GmshError(zone + ": Gmsh failed to generate the 3D mesh");
   }
   report.mesh_seconds = seconds_since(start);
-  report.tetrahedra = element_count(3, 4);
-  report.boundary_triangles = element_count(2, 2);
+  report.tetrahedra = element_count(4);
+  report.boundary_triangles = element_count(2);
   if (report.tetrahedra == 0) throw GmshError(zone + ": Gmsh produced no tetrahedra");
   gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
   gmsh::write(msh_path);
@@ -502,7 +519,8 @@ double farfield_radius_m(const Vehicle& vehicle, const GeometryOptions& options)
 int build_fuselage_zone(const Vehicle& vehicle, const std::vector<RotorZone>& zones,
                         const GeometryOptions& options) {
   const int sphere = gmsh::model::occ::addSphere(0, 0, 0, farfield_radius_m(vehicle, options));
-  std::vector<int> tools = add_solids(fuselage_solids(vehicle), vehicle.mass_properties.center_of_mass_m);
+  std::vector<int> tools =
+      add_solids(fuselage_solids(vehicle), vehicle.mass_properties.center_of_mass_m);
   for (const RotorZone& zone : zones) tools.push_back(add_zone_cylinder(zone));
   // Hub columns as tools too, so that the zone caps are split where a hub column ends.
   for (std::size_t i = 0; i < zones.size(); ++i)
@@ -539,7 +557,8 @@ VolumeMoments combine(const std::vector<VolumeMoments>& parts) {
   if (!(total.volume_m3 > 0.0)) throw std::invalid_argument("mass properties: no volume");
   total.centroid_m /= total.volume_m3;
   for (const auto& part : parts)
-    total.inertia_m5 += part.inertia_m5 + parallel_axis(part.volume_m3, part.centroid_m - total.centroid_m);
+    total.inertia_m5 +=
+        part.inertia_m5 + parallel_axis(part.volume_m3, part.centroid_m - total.centroid_m);
   return total;
 }
 
@@ -559,7 +578,8 @@ flight::MassProperties scaled(const VolumeMoments& moments, double mass_kg) {
 VolumeMoments occ_moments(int volume) {
   VolumeMoments m;
   gmsh::model::occ::getMass(3, volume, m.volume_m3);
-  gmsh::model::occ::getCenterOfMass(3, volume, m.centroid_m.x(), m.centroid_m.y(), m.centroid_m.z());
+  gmsh::model::occ::getCenterOfMass(3, volume, m.centroid_m.x(), m.centroid_m.y(),
+                                    m.centroid_m.z());
   std::vector<double> matrix;
   gmsh::model::occ::getMatrixOfInertia(3, volume, matrix);
   for (int r = 0; r < 3; ++r)
@@ -592,7 +612,8 @@ std::vector<int> build_airframe_solid(const Vehicle& vehicle, const GeometryOpti
 
 // Meshes the given volumes of the current model as one zone "solid" with wall "wall" and
 // writes MSH 4.1 to path.
-void mesh_volumes_to_file(const std::vector<int>& volume_list, double size_m, const std::string& path) {
+void mesh_volumes_to_file(const std::vector<int>& volume_list, double size_m,
+                          const std::string& path) {
   const int group = gmsh::model::addPhysicalGroup(3, volume_list);
   gmsh::model::setPhysicalName(3, group, "solid");
   std::vector<int> walls;
@@ -614,7 +635,9 @@ void mesh_volumes_to_file(const std::vector<int>& volume_list, double size_m, co
 }
 
 std::string temporary_msh_path(const std::string& stem) {
-  return (std::filesystem::temp_directory_path() / (stem + "_" + std::to_string(::getpid()) + ".msh")).string();
+  return (std::filesystem::temp_directory_path() /
+          (stem + "_" + std::to_string(::getpid()) + ".msh"))
+      .string();
 }
 
 // Reads back a mesh written by mesh_volumes_to_file (after its session closed) and removes it.
@@ -629,26 +652,33 @@ MeshElements read_solid_mesh(const std::string& path) {
 // --- Public: sections ------------------------------------------------------------------
 
 NacaFourDigit parse_naca_four_digit(const std::string& designation) {
-  const bool digits = designation.size() == 4 &&
-                      std::all_of(designation.begin(), designation.end(), [](char c) { return c >= '0' && c <= '9'; });
+  const bool digits =
+      designation.size() == 4 && std::all_of(designation.begin(), designation.end(),
+                                             [](char c) { return c >= '0' && c <= '9'; });
   if (!digits || designation.substr(2) == "00" || (designation[0] != '0' && designation[1] == '0'))
-    throw std::invalid_argument("expected a NACA four-digit designation with a thickness (and a camber "
-                                "position when cambered) such as \"4412\", found \"" + designation + "\"");
+    throw std::invalid_argument(
+        "expected a NACA four-digit designation with a thickness (and a camber "
+        "position when cambered) such as \"4412\", found \"" +
+        designation + "\"");
   return {(designation[0] - '0') / 100.0, (designation[1] - '0') / 10.0,
           std::stoi(designation.substr(2)) / 100.0};
 }
 
 std::vector<Eigen::Vector2d> naca_section_polygon(const NacaFourDigit& s, int points_per_side) {
-  if (points_per_side < 3) throw std::invalid_argument("naca_section_polygon: need at least 3 points per side");
+  if (points_per_side < 3)
+    throw std::invalid_argument("naca_section_polygon: need at least 3 points per side");
   // Half thickness (closed trailing edge) and the camber line with its slope.
   const auto half_thickness = [&](double x) {
-    return 5.0 * s.thickness * (0.2969 * std::sqrt(x) - 0.1260 * x - 0.3516 * x * x + 0.2843 * x * x * x - 0.1036 * x * x * x * x);
+    return 5.0 * s.thickness *
+           (0.2969 * std::sqrt(x) - 0.1260 * x - 0.3516 * x * x + 0.2843 * x * x * x -
+            0.1036 * x * x * x * x);
   };
   const auto camber = [&](double x) -> std::pair<double, double> {
     if (s.max_camber == 0.0) return {0.0, 0.0};
     const double m = s.max_camber, p = s.camber_position;
     if (x < p) return {m / (p * p) * (2 * p * x - x * x), 2 * m / (p * p) * (p - x)};
-    return {m / ((1 - p) * (1 - p)) * (1 - 2 * p + 2 * p * x - x * x), 2 * m / ((1 - p) * (1 - p)) * (p - x)};
+    return {m / ((1 - p) * (1 - p)) * (1 - 2 * p + 2 * p * x - x * x),
+            2 * m / ((1 - p) * (1 - p)) * (p - x)};
   };
   std::vector<Eigen::Vector2d> upper, lower;
   for (int i = 0; i <= points_per_side; ++i) {
@@ -704,7 +734,8 @@ MeshPreset mesh_preset(const std::string& name) {
 
 std::vector<std::string> zone_names(const Vehicle& vehicle) {
   std::vector<std::string> names{"fuselage_zone"};
-  for (std::size_t i = 0; i < vehicle.rotors.size(); ++i) names.push_back(rotor_zone_name(static_cast<int>(i)));
+  for (std::size_t i = 0; i < vehicle.rotors.size(); ++i)
+    names.push_back(rotor_zone_name(static_cast<int>(i)));
   return names;
 }
 
@@ -740,7 +771,8 @@ std::vector<RotorZone> rotor_zones(const Vehicle& vehicle, const GeometryOptions
     require_blades_inside(vehicle, i, zones[i], options);
     if (zones[i].hub_m.norm() + bounding_radius_m(zones[i]) > 0.5 * farfield_m)
       throw std::invalid_argument(vehicle.source_file + ": rotor \"" + vehicle.rotors[i].name +
-                                  "\" lies beyond half the far-field radius " + format(farfield_m) + " m");
+                                  "\" lies beyond half the far-field radius " + format(farfield_m) +
+                                  " m");
   }
   return zones;
 }
@@ -762,7 +794,8 @@ ZoneMeshReport mesh_zone(const Vehicle& vehicle, const MeshPreset& preset, const
                          const std::string& msh_path) {
   const auto names = zone_names(vehicle);
   if (std::find(names.begin(), names.end(), zone) == names.end())
-    throw std::invalid_argument(vehicle.source_file + ": no zone \"" + zone + "\" (the zones are fuselage_zone and rotor_0 .. rotor_" +
+    throw std::invalid_argument(vehicle.source_file + ": no zone \"" + zone +
+                                "\" (the zones are fuselage_zone and rotor_0 .. rotor_" +
                                 std::to_string(vehicle.rotors.size() - 1) + ")");
   const auto zones = rotor_zones(vehicle, preset.geometry);
   ZoneMeshReport report;
@@ -777,12 +810,14 @@ ZoneMeshReport mesh_zone(const Vehicle& vehicle, const MeshPreset& preset, const
     std::vector<double> hub_radii;
     for (const Rotor& r : vehicle.rotors) hub_radii.push_back(vehicle.propeller_of(r).hub_radius_m);
     const double far_m = farfield_radius_m(vehicle, preset.geometry);
-    for (const int s : boundary_surfaces(volume)) by_name[fuselage_zone_patch(s, zones, hub_radii, far_m)].push_back(s);
+    for (const int s : boundary_surfaces(volume))
+      by_name[fuselage_zone_patch(s, zones, hub_radii, far_m)].push_back(s);
   } else {
     const int rotor = std::stoi(zone.substr(std::string("rotor_").size()));
     volume = build_rotor_zone(vehicle, static_cast<std::size_t>(rotor), zones, preset.geometry);
     const double hub_radius_m = vehicle.propeller_of(vehicle.rotors[rotor]).hub_radius_m;
-    for (const int s : boundary_surfaces(volume)) by_name[rotor_zone_patch(s, rotor, zones[rotor], hub_radius_m)].push_back(s);
+    for (const int s : boundary_surfaces(volume))
+      by_name[rotor_zone_patch(s, rotor, zones[rotor], hub_radius_m)].push_back(s);
   }
   report.geometry_seconds = seconds_since(start);
   mesh_and_write(volume, zone, by_name, preset.sizes, msh_path, report);
@@ -791,7 +826,8 @@ ZoneMeshReport mesh_zone(const Vehicle& vehicle, const MeshPreset& preset, const
 
 // --- Public: mass properties ------------------------------------------------------------------
 
-flight::MassProperties geometry_mass_properties(const Vehicle& vehicle, const GeometryOptions& options) {
+flight::MassProperties geometry_mass_properties(const Vehicle& vehicle,
+                                                const GeometryOptions& options) {
   const GmshSession session;
   return scaled(occ_moments(build_airframe_solid(vehicle, options)), vehicle.mass_kg);
 }
@@ -806,14 +842,17 @@ flight::MassProperties occ_mass_properties(const std::vector<Solid>& solids, dou
 flight::MassProperties tetrahedra_mass_properties(const MeshElements& elements, double mass_kg) {
   // Exact moments of each tetrahedron about a reference point (the first node, to keep
   // round-off small): integral of x_i x_j = V / 20 (sum_k v_ki v_kj + s_i s_j), s = sum_k v_k.
-  if (elements.node_position.empty()) throw std::invalid_argument("tetrahedra_mass_properties: no nodes");
-  const Eigen::Vector3d reference(elements.node_position[0].x(), elements.node_position[0].y(), elements.node_position[0].z());
+  if (elements.node_position.empty())
+    throw std::invalid_argument("tetrahedra_mass_properties: no nodes");
+  const Eigen::Vector3d reference(elements.node_position[0].x(), elements.node_position[0].y(),
+                                  elements.node_position[0].z());
   double volume = 0.0;
   Eigen::Vector3d first = Eigen::Vector3d::Zero();   // [m^4]
   Eigen::Matrix3d second = Eigen::Matrix3d::Zero();  // [m^5] integral of x x^T
   for (Index c = 0; c < elements.cell_count(); ++c) {
     if (elements.cell_type[c] != CellType::tetrahedron)
-      throw std::invalid_argument("tetrahedra_mass_properties: cell " + std::to_string(c) + " is not a tetrahedron");
+      throw std::invalid_argument("tetrahedra_mass_properties: cell " + std::to_string(c) +
+                                  " is not a tetrahedron");
     std::array<Eigen::Vector3d, 4> v;
     for (int k = 0; k < 4; ++k) {
       const Vec3& p = elements.node_position[elements.cell_node[elements.cell_node_offset[c] + k]];
@@ -847,7 +886,8 @@ MeshElements mesh_solids(const std::vector<Solid>& solids, double size_m) {
   return read_solid_mesh(path);
 }
 
-MeshElements mesh_airframe_solid(const Vehicle& vehicle, const GeometryOptions& options, double size_m) {
+MeshElements mesh_airframe_solid(const Vehicle& vehicle, const GeometryOptions& options,
+                                 double size_m) {
   const std::string path = temporary_msh_path("cfd_airframe");
   {
     const GmshSession session;

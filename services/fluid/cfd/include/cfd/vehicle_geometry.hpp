@@ -40,22 +40,21 @@
 // meshes several different geometries in sequence, so mesh one zone per process (the tool
 // flight_mesh forks one child per zone).
 
-#include "cfd/gmsh_reader.hpp"
-#include "flight/vehicle.hpp"
-
 #include <Eigen/Core>
-
 #include <string>
 #include <vector>
+
+#include "cfd/gmsh_reader.hpp"
+#include "flight/vehicle.hpp"
 
 namespace cfd {
 
 // --- NACA four-digit section -------------------------------------------------------------
 
 struct NacaFourDigit {
-  double max_camber = 0.0;         // [chord] m: first digit / 100
-  double camber_position = 0.0;    // [chord] p: second digit / 10
-  double thickness = 0.0;          // [chord] t: last two digits / 100
+  double max_camber = 0.0;       // [chord] m: first digit / 100
+  double camber_position = 0.0;  // [chord] p: second digit / 10
+  double thickness = 0.0;        // [chord] t: last two digits / 100
 };
 
 // "4412" -> {0.04, 0.4, 0.12}; throws std::invalid_argument on anything else.
@@ -76,11 +75,11 @@ double polygon_area(const std::vector<Eigen::Vector2d>& polygon);
 // coarse preset: with them sd03's fuselage zone holds about 140 thousand tetrahedra and each
 // rotor zone about 19 thousand (most of them near the blades).
 struct MeshSizes {
-  double blade_m = 0.025;          // [m] element size on the blades
-  double hub_m = 0.03;             // [m] on the hub columns
-  double rotor_zone_m = 0.14;      // [m] on the rotor zone boundaries (the interfaces)
-  double fuselage_m = 0.2;         // [m] on the fuselage
-  double farfield_m = 6.0;         // [m] on the far-field sphere
+  double blade_m = 0.025;      // [m] element size on the blades
+  double hub_m = 0.03;         // [m] on the hub columns
+  double rotor_zone_m = 0.14;  // [m] on the rotor zone boundaries (the interfaces)
+  double fuselage_m = 0.2;     // [m] on the fuselage
+  double farfield_m = 6.0;     // [m] on the far-field sphere
 };
 
 struct GeometryOptions {
@@ -110,13 +109,13 @@ std::vector<std::string> zone_names(const flight::Vehicle& vehicle);
 // The rotor zones' placement, body frame; checked: zones may touch only at the common plane
 // of a coaxial pair, and must lie inside the far field.
 struct RotorZone {
-  Eigen::Vector3d hub_m;           // [m] hub centre, body frame
-  Eigen::Vector3d axis;            // [-] unit thrust direction
-  double radius_m = 0.0;           // [m]
-  double lower_m = 0.0;            // [m] axial coordinate of the -axis end, from the hub
-  double upper_m = 0.0;            // [m] axial coordinate of the +axis end, from the hub
-  int partner_below = -1;          // rotor index of the coaxial zone touching at lower_m
-  int partner_above = -1;          // rotor index of the coaxial zone touching at upper_m
+  Eigen::Vector3d hub_m;   // [m] hub centre, body frame
+  Eigen::Vector3d axis;    // [-] unit thrust direction
+  double radius_m = 0.0;   // [m]
+  double lower_m = 0.0;    // [m] axial coordinate of the -axis end, from the hub
+  double upper_m = 0.0;    // [m] axial coordinate of the +axis end, from the hub
+  int partner_below = -1;  // rotor index of the coaxial zone touching at lower_m
+  int partner_above = -1;  // rotor index of the coaxial zone touching at upper_m
 };
 // Throws std::invalid_argument (naming the vehicle file and rotors) on overlapping zones.
 std::vector<RotorZone> rotor_zones(const flight::Vehicle& vehicle, const GeometryOptions& options);
@@ -127,10 +126,10 @@ PatchKinds vehicle_patch_kinds(const flight::Vehicle& vehicle);
 struct ZoneMeshReport {
   std::string zone;
   std::string msh_path;
-  long long tetrahedra = 0;        // [-] cells
+  long long tetrahedra = 0;  // [-] cells
   long long boundary_triangles = 0;
-  double geometry_seconds = 0.0;   // [s] wall time of the OCC construction
-  double mesh_seconds = 0.0;       // [s] wall time of gmsh::model::mesh::generate(3)
+  double geometry_seconds = 0.0;  // [s] wall time of the OCC construction
+  double mesh_seconds = 0.0;      // [s] wall time of gmsh::model::mesh::generate(3)
 };
 
 // Builds and meshes one zone in its own Gmsh session and writes it as MSH 4.1.
