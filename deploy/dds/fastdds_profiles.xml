@@ -49,11 +49,14 @@
       </rtps>
     </participant>
 
-    <!-- Per-step topics: none may be dropped; the lock-step keeps only a few in flight. -->
+    <!-- Per-step topics: none may be dropped; the lock-step keeps only a few in flight.
+         Transient-local so that a reader whose side of the discovery completes after the
+         writer's first samples still receives them (a volatile reader would start at the
+         writer's current sequence number and see a gap); the history bounds it to 1000 steps. -->
     <data_writer profile_name="step_stream">
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
-        <durability><kind>VOLATILE</kind></durability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
       <topic>
@@ -64,7 +67,7 @@
     <data_reader profile_name="step_stream">
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
-        <durability><kind>VOLATILE</kind></durability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1000</depth></historyQos>

@@ -126,6 +126,19 @@ analysis::TrajectorySample trajectory_sample(const msg::VehicleState& s,
   return t;
 }
 
+msg::AutopilotStatus status_from_state(const msg::VehicleState& s, double bank_rad) {
+  msg::AutopilotStatus a;
+  a.step = s.step;
+  a.time = s.time;
+  const EulerAngles e = euler_from_quaternion(service::to_quaternion(s.orientation));
+  a.roll = e.roll;
+  a.pitch = e.pitch;
+  a.yaw = e.yaw;
+  a.forward_speed = s.velocity[0] * std::cos(e.yaw) - s.velocity[2] * std::sin(e.yaw);
+  a.phase = bank_rad != 0.0 && std::abs(e.roll) > 0.5 * std::abs(bank_rad) ? 1 : 0;
+  return a;
+}
+
 analysis::FlightSummary run(const MonitorOptions& o, bus::Participant& participant) {
   const Scenario scenario = load_scenario(o.service.scenario_path);
   std::filesystem::create_directories(o.out_dir);
@@ -139,7 +152,8 @@ analysis::FlightSummary run(const MonitorOptions& o, bus::Participant& participa
   bus::wait_for_matches(
       {{[&] { return state_in.matched_writers(); }, 1, "VehicleState writer (dynamics)"},
        {[&] { return command_in.matched_writers(); }, 1, "RotorCommand writer (autopilot)"},
-       {[&] { return status_in.matched_writers(); }, 1, "AutopilotStatus writer (autopilot)"},
+       {[&] { return status_in.matched_writers(); }, o.autopilot_status ? 1 : 0,
+        "AutopilotStatus writer (autopilot)"},
        {[&] { return loads_in.matched_writers(); }, 1, "BodyLoads writer (fluid)"},
        {[&] { return fluid_in.matched_writers(); }, 1, "FluidStatus writer (fluid)"}},
       o.service.timeouts.match, "monitor");
@@ -156,7 +170,9 @@ analysis::FlightSummary run(const MonitorOptions& o, bus::Participant& participa
   for (;; ++k) {
     const msg::VehicleState state = state_in.wait_for(k);
     const msg::RotorCommand command = command_in.wait_for(k);
-    const msg::AutopilotStatus status = status_in.wait_for(k);
+    const msg::AutopilotStatus status = o.autopilot_status
+                                            ? status_in.wait_for(k)
+                                            : status_from_state(state, scenario.plan.bank_rad);
     const msg::BodyLoads loads = loads_in.wait_for(k);
     fluid_compute_s += fluid_in.wait_for(k).wall_time;
     history.write(state, command, status, loads);

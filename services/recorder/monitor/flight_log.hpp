@@ -16,6 +16,9 @@ struct MonitorOptions {
   service::ServiceOptions service;
   std::string out_dir = "flights/latest";
   bool progress = true;
+  // An external autopilot need not publish AutopilotStatus; the monitor then derives the
+  // attitude and speed from VehicleState and takes the banked section as the turn.
+  bool autopilot_status = true;
 };
 
 // One row per step; wall-clock figures are kept out so that two runs compare byte for byte.
@@ -33,6 +36,10 @@ class HistoryWriter {
 
 analysis::TrajectorySample trajectory_sample(const msg::VehicleState& state,
                                              const msg::AutopilotStatus& status);
+
+// What the monitor can tell of the autopilot from the state alone (no AutopilotStatus):
+// attitude, forward speed, and phase 1 (turn) while |roll| exceeds half the plan's bank.
+msg::AutopilotStatus status_from_state(const msg::VehicleState& state, double bank_rad);
 
 // Runs the monitor to the flight's last step; returns the summary it wrote.
 analysis::FlightSummary run(const MonitorOptions& options, bus::Participant& participant);

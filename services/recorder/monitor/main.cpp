@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   service::add_service_flags(app, options.service);
   app.add_option("--out", options.out_dir, "output folder")->capture_default_str();
   app.add_flag("!--no-progress", options.progress, "do not show progress");
+  app.add_flag("!--no-autopilot-status", options.autopilot_status,
+               "the autopilot publishes no AutopilotStatus (an external one): derive from the state");
   CLI11_PARSE(app, argc, argv);
   return service::run("monitor", [&] {
     auto participant = bus::make_participant(options.service.bus);

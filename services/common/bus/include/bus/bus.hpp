@@ -27,8 +27,9 @@ class BusError : public std::runtime_error {
 };
 
 // The two QoS profiles of the system (deploy/dds/ holds them for each vendor).
-//   step_stream: reliable, volatile, keep-last 1000: the per-step topics; the lock-step
-//                keeps at most a few samples in flight, so none is ever dropped.
+//   step_stream: reliable, transient-local, keep-last 1000: the per-step topics; the
+//                lock-step keeps at most a few samples in flight, so none is ever dropped,
+//                and a reader whose discovery finishes after the first samples still gets them.
 //   latched:     reliable, transient-local, keep-last 1: configuration that late joiners
 //                (recorder, external autopilot) must still see.
 enum class QosProfile { step_stream, latched };
