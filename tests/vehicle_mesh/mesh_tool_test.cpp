@@ -108,4 +108,52 @@ TEST(MeshTool, IsolatedRotorGivesOneMeshPerZoneWithTheReportedCellCounts) {
   fs::remove_all(dir);
 }
 
+double patch_area_m2(const cfd::Mesh& mesh, const std::string& name) {
+  double area = 0.0;
+  for (const cfd::Patch& p : mesh.patches)
+    if (p.name == name)
+      for (cfd::Index f = p.first_face; f < p.first_face + p.face_count; ++f)
+        area += mesh.face_area_vector[f].norm();
+  return area;
+}
+
+// The whole coarse sd03 (about 30 s on two idle cores): every zone a valid mesh, the cells in
+// the coarse target, and the two sides of every interface covering the same surface.
+TEST(MeshTool, CoarseSd03ZonesAreValidAndBothSidesOfEveryInterfaceMatch) {
+  const fs::path dir = scratch_dir("flight_mesh_sd03");
+  const std::string vehicle_path = FLIGHT_SOURCE_DIR "/vehicles/sd03.json";
+  const ToolRun run = run_tool("--vehicle " + vehicle_path + " --preset coarse --output " +
+                               dir.string() + " --no-mass-properties");
+  ASSERT_EQ(run.status, 0) << run.output;
+  const flight::Vehicle vehicle = flight::load_vehicle(vehicle_path);
+  std::map<std::string, cfd::Mesh> meshes;
+  long long cells = 0;
+  for (const std::string& zone : cfd::zone_names(vehicle)) {
+    meshes[zone] =
+        cfd::read_gmsh((dir / (zone + ".msh")).string(), cfd::vehicle_patch_kinds(vehicle));
+    cells += meshes[zone].cell_count();
+  }
+  EXPECT_GT(cells, 150000);  // the coarse target of issue 4: 150-300 thousand cells
+  EXPECT_LT(cells, 300000);
+  const auto zones = cfd::rotor_zones(vehicle, cfd::mesh_preset("coarse").geometry);
+  for (int i = 0; i < 8; ++i) {
+    const std::string rotor = "rotor_" + std::to_string(i);
+    const std::string interface = "interface_rotor_" + std::to_string(i);
+    const double rotor_side = patch_area_m2(meshes[rotor], interface);
+    const double fuselage_side = patch_area_m2(meshes["fuselage_zone"], interface);
+    // The lower zones' fuselage side lacks the arm footprint (about 0.01 m^2 of 3.14 m^2).
+    EXPECT_NEAR(rotor_side, fuselage_side, 0.005 * rotor_side) << interface;
+    const int partner = std::max(zones[i].partner_above, zones[i].partner_below);
+    ASSERT_GE(partner, 0) << rotor;
+    const std::string pair = interface + "_rotor_" + std::to_string(partner);
+    const std::string back =
+        "interface_rotor_" + std::to_string(partner) + "_rotor_" + std::to_string(i);
+    EXPECT_NEAR(patch_area_m2(meshes[rotor], pair),
+                patch_area_m2(meshes["rotor_" + std::to_string(partner)], back), 1e-3)
+        << pair;
+    EXPECT_GT(patch_area_m2(meshes[rotor], pair), 1.5);
+  }
+  fs::remove_all(dir);
+}
+
 }  // namespace
