@@ -12,7 +12,7 @@ packages=(
   build-essential cmake ninja-build pkg-config python3
   libeigen3-dev nlohmann-json3-dev libcli11-dev libgtest-dev
   libfastrtps-dev fastddsgen cyclonedds-dev cyclonedds-tools
-  libgmsh-dev gmsh libzstd-dev
+  libgmsh-dev gmsh libzstd-dev zlib1g-dev
   python3-vtk9
 )
 missing=()
@@ -24,6 +24,15 @@ if ((${#missing[@]})); then
   if [[ $(id -u) -ne 0 ]]; then sudo=sudo; else sudo=; fi
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# The JavaScript MCAP readers that check recordings independently (tests/recorder/js).
+js="$here/tests/recorder/js"
+if [[ -f "$js/package-lock.json" ]] && command -v npm >/dev/null; then
+  if [[ ! -d "$js/node_modules" || "$js/package-lock.json" -nt "$js/node_modules" ]]; then
+    log "installing the JavaScript MCAP readers (npm ci)"
+    (cd "$js" && npm ci --silent --no-audit --no-fund >/dev/null && touch node_modules)
+  fi
 fi
 
 build="${FLIGHT_BUILD_DIR:-$here/build}"
