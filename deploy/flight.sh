@@ -5,6 +5,11 @@
 #   deploy/flight.sh [--scenario FILE] [--fidelity bemt|resolved] [--end-time S] [--out DIR]
 #                    [--dds fastdds|cyclone] [--dds-fluid V] [--dds-dynamics V]
 #                    [--dds-autopilot V] [--dds-monitor V] [--domain ID] [--no-setup] [--quiet]
+#                    [--autopilot-config FILE] [--external-autopilot] [--match-timeout S]
+#
+# --external-autopilot starts everything but the built-in autopilot and waits (up to
+# --match-timeout, default 300 s then) for any DDS participant that publishes RotorCommand:
+# see the README's "External autopilot" for the contract.
 #
 # Everything the flight writes goes to --out (default flights/<scenario>-<fidelity>):
 # history.csv, summary.json, flight.mcap (every message), and each service's log and statistics.
@@ -22,7 +27,9 @@ domain="${FLIGHT_DDS_DOMAIN:-0}"
 setup=1
 quiet=0
 step_timeout=""
-extra=()
+match_timeout=""
+autopilot_config=""
+external=0
 while (($#)); do
   case "$1" in
     --scenario) scenario="$2"; shift 2 ;;
@@ -36,9 +43,12 @@ while (($#)); do
     --dds-monitor) vendor[monitor]="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
     --step-timeout) step_timeout="$2"; shift 2 ;;
+    --match-timeout) match_timeout="$2"; shift 2 ;;
+    --autopilot-config) autopilot_config="$2"; shift 2 ;;
+    --external-autopilot) external=1; shift ;;
     --no-setup) setup=0; shift ;;
     --quiet) quiet=1; shift ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
     *) echo "flight.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -54,6 +64,9 @@ rm -f "$out"/history.csv "$out"/summary.json "$out"/flight.mcap "$out"/*.log "$o
 common=(--scenario "$scenario" --fidelity "$fidelity" --domain "$domain")
 [[ -n "$end_time" ]] && common+=(--end-time "$end_time")
 [[ -n "$step_timeout" ]] && common+=(--step-timeout "$step_timeout")
+[[ -z "$match_timeout" && $external == 1 ]] && match_timeout=300
+[[ -n "$match_timeout" ]] && common+=(--match-timeout "$match_timeout")
+[[ -n "$autopilot_config" ]] && common+=(--autopilot-config "$autopilot_config")
 
 declare -A pid=()
 start() {  # role binary [args...]
@@ -69,11 +82,18 @@ trap 'stop_all' TERM
 
 [[ $quiet == 1 ]] && progress=(--no-progress) || progress=()
 start dynamics services/dynamics/service/dynamics --observers 2 --stats "$out/dynamics_stats.json"
-start autopilot services/autopilot/service/autopilot --observers 2 --stats "$out/autopilot_stats.json"
+if [[ $external == 0 ]]; then
+  start autopilot services/autopilot/service/autopilot --observers 2 --stats "$out/autopilot_stats.json"
+  monitor_flags=()
+else
+  echo "flight.sh: waiting for an external autopilot: a participant on DDS domain $domain that" \
+       "publishes RotorCommand (see the README)" >&2
+  monitor_flags=(--no-autopilot-status)
+fi
 start fluid services/fluid/service/fluid --observers 2 --stats "$out/fluid_stats.json"
 # The monitor's progress line goes to the terminal (stderr); its summary to stdout.
 "$build/services/recorder/flight_monitor" --dds "${vendor[monitor]:-$vendor_all}" "${common[@]}" \
-    --out "$out" "${progress[@]}" > "$out/summary.txt" &
+    --out "$out" "${progress[@]}" "${monitor_flags[@]}" > "$out/summary.txt" &
 pid[monitor]=$!
 # The recorder (observer 2) writes every topic to flight.mcap; its one-line summary to recorder.txt.
 "$build/services/recorder/recorder" --dds "$vendor_all" "${common[@]}" --out "$out/flight.mcap" \
@@ -83,6 +103,7 @@ pid[recorder]=$!
 status=0
 failed=()
 for role in dynamics autopilot fluid monitor recorder; do
+  [[ -n "${pid[$role]:-}" ]] || continue
   if ! wait "${pid[$role]}"; then status=1; failed+=("$role"); fi
 done
 for role in dynamics autopilot fluid recorder; do

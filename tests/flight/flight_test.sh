@@ -69,6 +69,27 @@ PY
     /usr/bin/python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) < 5 + 3 + 2 else 1)" "$took" \
       || fail "stopping took ${took} s, more than the step timeout plus the lease"
     ;;
+  external_c_autopilot_flies_the_turn)
+    fly --domain 127 --external-autopilot --match-timeout 60 --out "$work/external" &
+    launcher=$!
+    CYCLONEDDS_URI="file://$here/deploy/dds/cyclonedds.xml" \
+      "$FLIGHT_BUILD_DIR/services/autopilot/external_c/external_autopilot" --domain 127 \
+      || { kill "$launcher"; fail "the external autopilot failed"; }
+    wait "$launcher" || fail "the flight with the external autopilot failed"
+    /usr/bin/python3 - "$work/external/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+def check(ok, what):
+    if not ok:
+        sys.exit("FAILED: " + what + ": " + json.dumps(s))
+check(s["steps"] == 25000, "every step flown")
+check(0 < s["time_to_target_speed_s"] < 20, "reaches 60 km/h")
+check(abs(s["peak_roll_deg"] - 30) < 3, "banks to 30 degrees")
+check(abs(s["turning_radius_m"] / s["theory_radius_m"] - 1) < 0.05, "radius within 5% of 49.0 m")
+check(s["altitude_max_m"] - s["altitude_min_m"] < 5, "holds altitude within a few metres")
+print("external autopilot: radius %.2f m against %.2f m" % (s["turning_radius_m"], s["theory_radius_m"]))
+PY
+    ;;
   *) fail "unknown case $1" ;;
 esac
 echo "PASSED: $1"
