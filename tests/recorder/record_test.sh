@@ -91,9 +91,9 @@ PY
     launcher=$!
     pids+=($launcher)
     recorder=""
-    for _ in $(seq 600); do  # until a few chunks (1 MiB each uncompressed) are on disk
+    for _ in $(seq 600); do  # until two or more chunks (1 MiB each uncompressed, ~0.7 MB on disk) are there
       recorder=$(pgrep -f -- "--out $work/k/flight.mcap" || true)
-      [[ -n "$recorder" && -f "$work/k/flight.mcap" && $(stat -c %s "$work/k/flight.mcap") -gt 400000 ]] && break
+      [[ -n "$recorder" && -f "$work/k/flight.mcap" && $(stat -c %s "$work/k/flight.mcap") -gt 1500000 ]] && break
       sleep 0.1
     done
     [[ -n "$recorder" ]] || fail "the recorder never started"
@@ -109,7 +109,7 @@ PY
 import json, re, sys
 r = json.load(open(sys.argv[1])); said = open(sys.argv[2]).read()
 n = int(re.search(r"recovered (\d+) messages", said).group(1))
-if r["messages"] != n or n == 0: sys.exit(f"FAILED: JS reader sees {r['messages']} messages, recover wrote {n}")
+if r["messages"] != n or r["chunks"] < 2: sys.exit(f"FAILED: JS reader sees {r['messages']} messages, recover wrote {n}")
 steps = [row[0] for row in r["vehicle_state_series"]]
 if steps != list(range(len(steps))): sys.exit("FAILED: the recovered VehicleStates are not steps 0, 1, 2, ...")
 print(f"recovered {n} messages: VehicleState steps 0..{steps[-1]}; JS reader accepts the file")

@@ -46,6 +46,11 @@ RecordResult run(const RecorderOptions& o, bus::Participant& participant) {
     auto reader = participant.create_reader(layout.topic, layout.profile);
     subscriptions.push_back({std::move(layout), std::move(reader)});
   }
+  const auto states_at = std::find_if(subscriptions.begin(), subscriptions.end(), [](const Subscription& s) {
+    return is_topic(s, TopicTraits<msg::VehicleState>::topic_name);
+  });
+  if (states_at == subscriptions.end()) throw std::logic_error("the IDL has no VehicleState topic");
+  Subscription& states = *states_at;  // the topic that paces the flight
   mcap::Writer file(o.out_path, o.mcap);
   for (const auto& schema : flight_schemas()) file.add_schema(schema);
   for (const auto& s : subscriptions) file.add_channel(s.layout.channel);
@@ -53,7 +58,8 @@ RecordResult run(const RecorderOptions& o, bus::Participant& participant) {
   RecordResult result;
   for (const auto& s : subscriptions) result.counts[s.layout.channel.topic] = 0;
   FlightEnd end(std::chrono::milliseconds(static_cast<long>(o.grace_s * 1000)));
-  bool signalled = false;
+  bool signalled = false, dynamics_left = false;
+  const auto started = FlightEnd::clock::now();
   bus::Sample sample;
   mcap::Message message;
   for (;;) {
@@ -86,8 +92,21 @@ RecordResult run(const RecorderOptions& o, bus::Participant& participant) {
       if (!end.flight_ended()) result.why_ended = "a stop signal";
     }
     if (end.complete(result.counts, now)) break;
-    // Nothing new: sleep briefly on the busiest topic (VehicleState, the first one).
-    if (!took) subscriptions.front().reader->wait_for_data(std::chrono::milliseconds(2));
+    if (took) continue;
+    // Nothing new: is there still a flight to wait for?
+    const bool flying = result.counts[states.layout.channel.topic] > 0;
+    if (!flying && now - started > o.service.timeouts.match) {
+      file.close();
+      throw bus::LockstepError("no flight to record: no VehicleState within " +
+                               std::to_string(o.service.timeouts.match.count()) + " ms (" + o.out_path +
+                               " holds what came)");
+    }
+    if (flying && !end.flight_ended() && !dynamics_left && states.reader->matched_writers() == 0) {
+      dynamics_left = true;
+      end.on_stop_request(now);
+      result.why_ended = "the dynamics role leaving before the last step";
+    }
+    states.reader->wait_for_data(std::chrono::milliseconds(2));
   }
   file.close();
   for (const auto& [topic, count] : result.counts) result.messages += count;

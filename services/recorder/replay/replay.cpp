@@ -38,7 +38,7 @@ struct Publisher {
   std::uint64_t unacknowledged = 0;
 };
 
-constexpr std::uint64_t acknowledge_every = 200;  // [messages] well below the history depth of 1000
+constexpr std::uint64_t acknowledge_every = 500;  // [messages] half the history depth of 1000
 
 std::map<std::uint16_t, Publisher> make_publishers(const mcap::Recording& r, bus::Participant& participant) {
   std::map<std::uint16_t, Publisher> publishers;
@@ -52,6 +52,16 @@ std::map<std::uint16_t, Publisher> make_publishers(const mcap::Recording& r, bus
     publishers[channel.id] = {participant.create_writer(*topic, *profile), *profile};
   }
   return publishers;
+}
+
+// Waits until the readers of every writer with unacknowledged messages took them in; all at
+// once, because acknowledgments come with the writers' heartbeats, which run side by side.
+void wait_for_acknowledgments(std::map<std::uint16_t, Publisher>& publishers) {
+  for (auto& [id, p] : publishers) {
+    if (p.unacknowledged == 0) continue;
+    p.writer->wait_for_acknowledgments(std::chrono::seconds(10));
+    p.unacknowledged = 0;
+  }
 }
 
 class Progress {
@@ -132,16 +142,13 @@ std::uint64_t run(const ReplayOptions& o, bus::Participant& participant) {
       Publisher& p = publishers.at(m.channel_id);
       p.writer->write(m.data);
       ++written;
-      if (++p.unacknowledged >= acknowledge_every) {
-        p.writer->wait_for_acknowledgments(std::chrono::seconds(10));
-        p.unacknowledged = 0;
-      }
+      if (++p.unacknowledged >= acknowledge_every) wait_for_acknowledgments(publishers);
       const mcap::Schema* schema = r.schema(r.channel(m.channel_id)->schema_id);
       if (auto t = schema ? simulation_time(schema->name, m.data) : std::nullopt) sim_time = *t;
       progress.update(n + 1, selected.size(), sim_time, n + 1 == selected.size());
     }
   } while (o.loop && !service::stop_requested());
-  for (auto& [id, p] : publishers) p.writer->wait_for_acknowledgments(std::chrono::seconds(10));
+  wait_for_acknowledgments(publishers);
   return written;
 }
 
