@@ -43,3 +43,15 @@ flight_warnings(flight_replay_lib)
 add_executable(replay replay/main.cpp)
 target_link_libraries(replay PRIVATE flight_replay_lib)
 flight_warnings(replay)
+
+# Flight report (issue 5 item 4): the paper's figures and numbers from a recording.
+add_library(flight_report_lib STATIC report/flight_report.cpp)
+target_include_directories(flight_report_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/report)
+target_link_libraries(flight_report_lib PUBLIC flight_mcap flight_monitor_lib flight_analysis flight_messages)
+flight_warnings(flight_report_lib)
+
+add_executable(flight_report report/main.cpp)
+target_link_libraries(flight_report PRIVATE flight_report_lib CLI11::CLI11)
+target_compile_definitions(flight_report PRIVATE
+  FLIGHT_REPORT_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/report/plot_report.py")
+flight_warnings(flight_report)

@@ -102,6 +102,8 @@ FlightSummary summarize(const std::vector<TrajectorySample>& samples, const Summ
     const Circle c = fit_circle(xs, zs);
     s.turning_radius_m = c.radius;
     s.fit_rms_m = c.rms_residual;
+    s.fit_center_x_m = c.center_x;
+    s.fit_center_z_m = c.center_z;
     s.section_mean_speed_m_s = speed_sum / static_cast<double>(xs.size());
     const double mean_roll = roll_sum / static_cast<double>(xs.size());
     s.section_mean_roll_deg = mean_roll * deg;

@@ -40,6 +40,7 @@ struct FlightSummary {
   double distance_x_m = 0.0;              // [m] x travelled from start to the end of the turn (or flight)
   double turning_radius_m = -1.0;         // [m] fitted (-1: no banked section)
   double fit_rms_m = 0.0;                 // [m]
+  double fit_center_x_m = 0.0, fit_center_z_m = 0.0;  // [m] centre of the fitted circle (figures)
   double theory_radius_m = 0.0;           // [m] at the target speed and bank
   double theory_radius_flown_m = 0.0;     // [m] at the section's mean speed and roll
   double section_mean_speed_m_s = 0.0;    // [m/s]

@@ -1,0 +1,58 @@
+#pragma once
+// The flight report (issue 5, item 4): reads a recording (flight.mcap), rebuilds the flight's
+// per-step history from the recorded CDR bytes, and writes series.csv, summary.json and
+// summary.md; the figures are drawn by plot_report.py from those two files. The numbers come
+// from analysis::summarize on the same samples the monitor builds live (monitor::trajectory_sample),
+// so the report and the monitor's summary.json agree.
+#include "analysis/flight_summary.hpp"
+#include "flight/messages.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace flight::report {
+
+// One lock-step step k, as the recording holds it.
+struct StepRecord {
+  msg::VehicleState state;
+  msg::AutopilotStatus status;  // recorded, or status_from_state() when the autopilot published none
+  msg::BodyLoads loads;
+  msg::RotorCommand command;
+};
+
+struct RecordedFlight {
+  std::string path;
+  std::optional<msg::RunInfo> run_info;
+  bool autopilot_status_recorded = false;
+  std::vector<StepRecord> steps;  // k = 0 .. the step marked last (or the last complete step)
+};
+
+// Thrown for anything that makes a report impossible; what() names the file and the problem.
+class ReportError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Reads and decodes the recording; bank_rad is the plan's bank, used only when the recording
+// has no AutopilotStatus (the monitor's rule for an external autopilot).
+RecordedFlight read_flight(const std::string& path, double bank_rad);
+
+// [N] horizontal part of the aerodynamic force (gravity is vertical) perpendicular to the
+// horizontal velocity, positive towards +z of the heading (the centre of a right turn).
+double centripetal_force_n(const msg::VehicleState& state, const msg::BodyLoads& loads);
+
+std::vector<analysis::TrajectorySample> trajectory(const RecordedFlight& flight);
+
+struct ReportInputs {
+  analysis::SummaryInputs summary;
+  std::string scenario_path;
+};
+
+void write_series_csv(const RecordedFlight& flight, const std::string& path);
+void write_summary_json(const RecordedFlight& flight, const analysis::FlightSummary& summary,
+                        const ReportInputs& inputs, const std::string& path);
+void write_summary_md(const RecordedFlight& flight, const analysis::FlightSummary& summary,
+                      const ReportInputs& inputs, const std::string& path);
+
+}  // namespace flight::report

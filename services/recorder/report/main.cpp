@@ -1,0 +1,81 @@
+// flight_report RECORDING.mcap --out DIR [--scenario FILE]: the paper's numbers and figures from
+// a recording. Writes series.csv, summary.json and summary.md, then runs plot_report.py for the
+// PNG figures. See flight_report.hpp.
+#include "flight_report.hpp"
+
+#include "flight/scenario.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+using flight::report::ReportError;
+
+void make_output_folder(const std::string& dir) {
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) throw ReportError(dir + ": cannot create the output folder: " + error.message());
+  if (access(dir.c_str(), W_OK) != 0) throw ReportError(dir + ": the output folder is not writable");
+}
+
+// Runs python script args... and waits; throws unless it exits with 0.
+void run_plot_script(const std::string& python, const std::string& script, const std::string& dir) {
+  const pid_t child = fork();
+  if (child < 0) throw ReportError("cannot start " + python);
+  if (child == 0) {
+    execl(python.c_str(), python.c_str(), script.c_str(), dir.c_str(), static_cast<char*>(nullptr));
+    std::perror(("flight_report: cannot run " + python).c_str());
+    _exit(127);
+  }
+  int status = 0;
+  if (waitpid(child, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw ReportError(script + ": drawing the figures failed (see its message above)");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"flight report: the paper's figures and numbers from a recording (flight.mcap)"};
+  std::string recording, out_dir, scenario_path = "scenarios/turn.json";
+  std::string python = "/usr/bin/python3", plot_script = FLIGHT_REPORT_PLOT_SCRIPT;
+  bool figures = true;
+  app.add_option("recording", recording, "the recorded flight (MCAP)")->required();
+  app.add_option("--out", out_dir, "output folder")->required();
+  app.add_option("--scenario", scenario_path, "the scenario the flight flew (RunInfo names it, not its file)")
+      ->capture_default_str();
+  app.add_option("--python", python, "Python with matplotlib")->capture_default_str();
+  app.add_option("--plot-script", plot_script, "the figure script")->capture_default_str();
+  app.add_flag("!--no-figures", figures, "write the numbers only");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const flight::Scenario scenario = flight::load_scenario(scenario_path);
+    flight::report::ReportInputs inputs;
+    inputs.scenario_path = scenario_path;
+    inputs.summary.target_speed_m_s = scenario.plan.target_speed_m_s;
+    inputs.summary.speed_tolerance_m_s = scenario.plan.speed_tolerance_m_s;
+    inputs.summary.bank_rad = scenario.plan.bank_rad;
+    inputs.summary.gravity_m_s2 = scenario.gravity_m_s2;
+
+    const auto flight = flight::report::read_flight(recording, scenario.plan.bank_rad);
+    const auto summary = analysis::summarize(flight::report::trajectory(flight), inputs.summary);
+    make_output_folder(out_dir);
+    flight::report::write_series_csv(flight, out_dir + "/series.csv");
+    flight::report::write_summary_json(flight, summary, inputs, out_dir + "/summary.json");
+    flight::report::write_summary_md(flight, summary, inputs, out_dir + "/summary.md");
+    if (figures) run_plot_script(python, plot_script, out_dir);
+    std::printf("flight_report: radius %.2f m (theory %.1f m, %.2f m at the flown speed and roll); "
+                "wrote %s/{series.csv,summary.json,summary.md%s}\n",
+                summary.turning_radius_m, summary.theory_radius_m, summary.theory_radius_flown_m,
+                out_dir.c_str(), figures ? ",fig*.png" : "");
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "flight_report: %s\n", e.what());
+    return 1;
+  }
+}
