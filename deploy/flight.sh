@@ -12,7 +12,8 @@
 # see the README's "External autopilot" for the contract.
 #
 # Everything the flight writes goes to --out (default flights/<scenario>-<fidelity>):
-# history.csv, summary.json, flight.mcap (every message), and each service's log and statistics.
+# history.csv, summary.json, flight.mcap (every message), report/ (figures and numbers from
+# flight.mcap), and each service's log and statistics.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${FLIGHT_BUILD_DIR:-$here/build}"
@@ -115,3 +116,9 @@ if ((status)); then
 fi
 [[ $quiet == 1 ]] || cat "$out/summary.txt"
 echo "flight.sh: wrote $out/history.csv, $out/summary.json and $out/flight.mcap"
+# The flight report (the paper's figures and numbers) from the recording, into report/.
+if [[ -f "$out/flight.mcap" ]]; then
+  rm -rf "$out/report"
+  "$build/services/recorder/flight_report" "$out/flight.mcap" --out "$out/report" --scenario "$scenario" \
+    || { echo "flight.sh: the flight report failed (see above); the flight itself is in $out" >&2; exit 1; }
+fi
