@@ -7,6 +7,11 @@ target_include_directories(mcap_tests PRIVATE ${ZSTD_INCLUDE_DIR})
 flight_warnings(mcap_tests)
 gtest_discover_tests(mcap_tests)
 
+add_executable(recorder_tests recorder_test.cpp)
+target_link_libraries(recorder_tests PRIVATE flight_recorder_lib flight_replay_lib GTest::gtest_main)
+flight_warnings(recorder_tests)
+gtest_discover_tests(recorder_tests)
+
 set(record_test ${CMAKE_CURRENT_SOURCE_DIR}/record_test.sh)
 foreach(case recorded_flight_counts_and_values_match_history replay_into_second_recorder_holds_same_messages
              killed_recorder_is_recovered_and_accepted_by_js_reader)
