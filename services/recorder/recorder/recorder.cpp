@@ -17,6 +17,10 @@ void FlightEnd::on_stop_request(clock::time_point now) {
   deadline_ = std::min(deadline_, now + grace_);
 }
 
+void FlightEnd::on_pacer_left(clock::time_point now) {
+  deadline_ = std::min(deadline_, now + std::chrono::milliseconds(500));
+}
+
 bool FlightEnd::complete(const std::map<std::string, std::uint64_t>& counts, clock::time_point now) const {
   if (now >= deadline_) return true;
   if (last_state_count_ == 0) return false;
@@ -103,7 +107,7 @@ RecordResult run(const RecorderOptions& o, bus::Participant& participant) {
     }
     if (flying && !end.flight_ended() && !dynamics_left && states.reader->matched_writers() == 0) {
       dynamics_left = true;
-      end.on_stop_request(now);
+      end.on_pacer_left(now);
       result.why_ended = "the dynamics role leaving before the last step";
     }
     states.reader->wait_for_data(std::chrono::milliseconds(2));

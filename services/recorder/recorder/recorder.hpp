@@ -31,6 +31,8 @@ class FlightEnd {
   explicit FlightEnd(std::chrono::milliseconds grace) : grace_(grace) {}
   void on_last_state(std::uint64_t state_count, clock::time_point now);
   void on_stop_request(clock::time_point now);
+  // The step's pacer (dynamics) is gone: what is still coming is already on its way.
+  void on_pacer_left(clock::time_point now);
   // counts: messages per channel so far; the step channels (more than one message) must each
   // have caught up with VehicleState.
   bool complete(const std::map<std::string, std::uint64_t>& counts, clock::time_point now) const;
