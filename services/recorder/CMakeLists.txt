@@ -53,5 +53,6 @@ flight_warnings(flight_report_lib)
 add_executable(flight_report report/main.cpp)
 target_link_libraries(flight_report PRIVATE flight_report_lib CLI11::CLI11)
 target_compile_definitions(flight_report PRIVATE
-  FLIGHT_REPORT_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/report/plot_report.py")
+  FLIGHT_REPORT_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/report/plot_report.py"
+  FLIGHT_REPORT_DEFAULT_SCENARIO="${PROJECT_SOURCE_DIR}/scenarios/turn.json")
 flight_warnings(flight_report)

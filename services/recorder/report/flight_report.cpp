@@ -101,7 +101,7 @@ constexpr double paper_theory_radius_m = 49.0;
 constexpr double paper_distance_x_m = 140.0;
 constexpr double paper_time_to_target_speed_s = 9.0;
 constexpr const char* paper_reference =
-    "Takii et al. 2023, turning flight of a multirotor flying car (shared/reference/"
+    "Takii et al. 2023, turning flight of a multirotor flying car (../shared/reference/"
     "takii2023_turning_flight.md), section 4 and figs. 4-6";
 
 }  // namespace

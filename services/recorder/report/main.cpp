@@ -42,7 +42,7 @@ void run_plot_script(const std::string& python, const std::string& script, const
 
 int main(int argc, char** argv) {
   CLI::App app{"flight report: the paper's figures and numbers from a recording (flight.mcap)"};
-  std::string recording, out_dir, scenario_path = "scenarios/turn.json";
+  std::string recording, out_dir, scenario_path = FLIGHT_REPORT_DEFAULT_SCENARIO;
   std::string python = "/usr/bin/python3", plot_script = FLIGHT_REPORT_PLOT_SCRIPT;
   bool figures = true;
   app.add_option("recording", recording, "the recorded flight (MCAP)")->required();

@@ -1,0 +1,19 @@
+# Flight report suite: one full bemt turn flown by deploy/flight.sh (the fixture, DDS domain
+# 165), whose report/ is checked against the monitor's live summary, for its figures, and for
+# flight_report's errors on damaged input.
+set(report_test ${CMAKE_CURRENT_SOURCE_DIR}/report_test.sh)
+set(report_flight ${CMAKE_CURRENT_BINARY_DIR}/turn_flight)
+add_test(NAME Report.fly_turn COMMAND bash ${report_test} fly_turn ${report_flight})
+set_tests_properties(Report.fly_turn PROPERTIES FIXTURES_SETUP report_turn
+  ENVIRONMENT "FLIGHT_BUILD_DIR=${PROJECT_BINARY_DIR}" TIMEOUT 300)
+foreach(case report_radius_equals_monitor_radius report_figures_are_png_files
+             report_fails_naming_a_damaged_recording)
+  add_test(NAME Report.${case} COMMAND bash ${report_test} ${case} ${report_flight})
+  set_tests_properties(Report.${case} PROPERTIES FIXTURES_REQUIRED report_turn
+    ENVIRONMENT "FLIGHT_BUILD_DIR=${PROJECT_BINARY_DIR}" TIMEOUT 120)
+endforeach()
+
+add_executable(flight_report_tests flight_report_test.cpp)
+target_link_libraries(flight_report_tests PRIVATE flight_report_lib GTest::gtest_main)
+flight_warnings(flight_report_tests)
+gtest_discover_tests(flight_report_tests)

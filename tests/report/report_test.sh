@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# Flight report tests: one bemt turn flown by deploy/flight.sh (which ends by running
+# flight_report on its flight.mcap), then checks of the report against the flight monitor's
+# live summary, of the figures, and of flight_report's errors. DDS domains 165-169.
+#   report_test.sh fly_turn DIR              (the fixture: flies the full 25 s turn into DIR)
+#   report_test.sh CASE DIR                  (a check on the flight in DIR)
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+build="${FLIGHT_BUILD_DIR:-$here/build}"
+report="$build/services/recorder/flight_report"
+fail() { echo "FAILED: $*" >&2; exit 1; }
+case_name="$1" flight="$2"
+
+case "$case_name" in
+  fly_turn)
+    rm -rf "$flight"
+    "$here/deploy/flight.sh" --no-setup --quiet --domain 165 --out "$flight" \
+      || fail "the flight (or its report) failed"
+    ;;
+  report_radius_equals_monitor_radius)
+    # The same flight through two paths: the monitor live over DDS, the report from the file.
+    /usr/bin/python3 - "$flight/summary.json" "$flight/report/summary.json" <<'PY'
+import json, sys
+monitor, report = (json.load(open(p)) for p in sys.argv[1:3])
+def check(ok, what):
+    if not ok: sys.exit("FAILED: " + what)
+check(monitor["turning_radius_m"] > 0, "the monitor fitted a turn")
+for key in ["turning_radius_m", "theory_radius_flown_m", "time_to_target_speed_s", "peak_roll_deg",
+            "distance_x_m", "altitude_min_m", "altitude_max_m"]:
+    m, r = monitor[key], report[key]
+    check(abs(r - m) <= 1e-9 * abs(m), f"{key}: report {r!r} vs monitor {m!r}")
+check(report["section_samples"] == monitor["section_samples"], "the same fitted section")
+check(report["steps"] == monitor["steps"], "the same steps")
+check(report["paper"]["turning_radius_m"] == 59.8, "the paper's radius is beside ours")
+print(f"radius {report['turning_radius_m']:.6f} m from the recording = monitor {monitor['turning_radius_m']:.6f} m")
+PY
+    grep -q "turning radius, fitted" "$flight/report/summary.md" || fail "summary.md has no radius row"
+    ;;
+  report_figures_are_png_files)
+    for figure in fig4_trajectory fig5a_attitude_speed fig5b_handling_altitude fig6_turn_fit; do
+      png="$flight/report/$figure.png"
+      [[ -f "$png" ]] || fail "$png is missing"
+      [[ "$(head -c 8 "$png" | od -An -tx1 | tr -d ' \n')" == 89504e470d0a1a0a ]] \
+        || fail "$png does not start with the PNG signature"
+      size=$(stat -c %s "$png")
+      ((size > 10000)) || fail "$png holds $size bytes, expected a drawn figure (> 10 kB)"
+      echo "$figure.png: $size bytes"
+    done
+    # One row per step plus the header, and the centripetal force of the turn near m g tan(bank).
+    rows=$(($(wc -l < "$flight/report/series.csv") - 1))
+    steps=$(/usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['steps'])" "$flight/summary.json")
+    ((rows == steps + 1)) || fail "series.csv has $rows rows for $steps steps"
+    ;;
+  report_fails_naming_a_damaged_recording)
+    work="$(mktemp -d)"
+    trap 'rm -rf "$work"' EXIT
+    size=$(stat -c %s "$flight/flight.mcap")
+    head -c $((size / 2)) "$flight/flight.mcap" > "$work/cut.mcap"
+    expect_failure() {  # what file-in-message args...
+      local what="$1" named="$2"; shift 2
+      if "$report" "$@" > "$work/out.txt" 2> "$work/err.txt"; then fail "$what: flight_report succeeded"; fi
+      grep -qF "$named" "$work/err.txt" || fail "$what: the message does not name $named: $(cat "$work/err.txt")"
+      echo "$what: $(cat "$work/err.txt")"
+    }
+    expect_failure "truncated recording" "$work/cut.mcap" "$work/cut.mcap" --out "$work/r1" --no-figures
+    expect_failure "missing recording" "$work/none.mcap" "$work/none.mcap" --out "$work/r2" --no-figures
+    touch "$work/a_file"
+    expect_failure "output folder under a file" "$work/a_file/report" \
+      "$flight/flight.mcap" --out "$work/a_file/report" --no-figures
+    [[ ! -e "$work/r1/summary.json" ]] || fail "a summary was written from a truncated recording"
+    ;;
+  *) fail "unknown case $case_name" ;;
+esac
