@@ -3,13 +3,7 @@
 #include "autopilot_service.hpp"
 
 int main(int argc, char** argv) {
-  using namespace flight;
-  CLI::App app{"autopilot service: PID cascade and X8 mixer of the Digital Flight lock-step"};
-  service::ServiceOptions options;
-  service::add_service_flags(app, options);
-  CLI11_PARSE(app, argc, argv);
-  return service::run("autopilot", [&] {
-    auto participant = bus::make_participant(options.bus);
-    autopilot_service::run(options, *participant);
-  });
+  return flight::service::service_main(
+      argc, argv, "autopilot", "autopilot service: PID cascade and X8 mixer of the Digital Flight lock-step",
+      [](const auto& options, auto& participant) { flight::autopilot_service::run(options, participant); });
 }

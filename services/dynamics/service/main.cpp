@@ -3,14 +3,8 @@
 #include "dynamics_service.hpp"
 
 int main(int argc, char** argv) {
-  using namespace flight;
-  CLI::App app{"dynamics service: 6-DOF rigid body of the Digital Flight lock-step"};
-  service::ServiceOptions options;
-  service::add_service_flags(app, options);
-  CLI11_PARSE(app, argc, argv);
-  service::install_stop_handlers();
-  return service::run("dynamics", [&] {
-    auto participant = bus::make_participant(options.bus);
-    dynamics_service::run(options, *participant);
-  });
+  return flight::service::service_main(
+      argc, argv, "dynamics", "dynamics service: 6-DOF rigid body of the Digital Flight lock-step",
+      [](const auto& options, auto& participant) { flight::dynamics_service::run(options, participant); },
+      /*stop_handlers=*/true);
 }

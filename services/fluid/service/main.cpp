@@ -3,13 +3,7 @@
 #include "fluid_service.hpp"
 
 int main(int argc, char** argv) {
-  using namespace flight;
-  CLI::App app{"fluid service: aerodynamic loads of the Digital Flight lock-step"};
-  service::ServiceOptions options;
-  service::add_service_flags(app, options);
-  CLI11_PARSE(app, argc, argv);
-  return service::run("fluid", [&] {
-    auto participant = bus::make_participant(options.bus);
-    fluid_service::run(options, *participant);
-  });
+  return flight::service::service_main(
+      argc, argv, "fluid", "fluid service: aerodynamic loads of the Digital Flight lock-step",
+      [](const auto& options, auto& participant) { flight::fluid_service::run(options, participant); });
 }

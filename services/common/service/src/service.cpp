@@ -83,6 +83,20 @@ int run(const std::string& role, const std::function<void()>& body) {
   }
 }
 
+int service_main(int argc, char** argv, const std::string& role, const std::string& description,
+                 const std::function<void(const ServiceOptions&, bus::Participant&)>& body,
+                 bool stop_handlers) {
+  CLI::App app{description};
+  ServiceOptions options;
+  add_service_flags(app, options);
+  CLI11_PARSE(app, argc, argv);
+  if (stop_handlers) install_stop_handlers();
+  return run(role, [&] {
+    auto participant = bus::make_participant(options.bus);
+    body(options, *participant);
+  });
+}
+
 void install_stop_handlers() {
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);

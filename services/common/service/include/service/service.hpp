@@ -37,6 +37,13 @@ enum ExitCode : int { exit_ok = 0, exit_other = 1, exit_config = 2, exit_lockste
 // Runs body, printing "<role>: error: <what>" on failure and returning the exit code.
 int run(const std::string& role, const std::function<void()>& body);
 
+// The whole main() of a lock-step service: parses the shared flags, creates the participant
+// and runs body(options, participant) through run(). SIGINT/SIGTERM set stop_requested()
+// when install_stop_handlers is true (dynamics: it ends the flight at its next step).
+int service_main(int argc, char** argv, const std::string& role, const std::string& description,
+                 const std::function<void(const ServiceOptions&, bus::Participant&)>& body,
+                 bool stop_handlers = false);
+
 // Set by SIGINT/SIGTERM after install_stop_handlers().
 void install_stop_handlers();
 bool stop_requested();
