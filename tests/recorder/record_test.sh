@@ -69,11 +69,13 @@ for topic in a:
 print("every topic holds the same messages, byte for byte, in the same order")
 PY
     # A paced, filtered replay: only VehicleState between 0.2 s and 0.4 s of simulation time.
-    "$build/services/recorder/recorder" --domain 153 --out "$work/window.mcap" --grace 1 > /dev/null &
+    # It has no last step: the recorder ends when the replay (its VehicleState writer) leaves.
+    "$build/services/recorder/recorder" --domain 153 --out "$work/window.mcap" > "$work/window.txt" &
     pids+=($!)
     "$build/services/recorder/replay" --domain 153 --rate 4 --start 0.2 --end 0.4 --topics VehicleState \
         --no-progress "$work/f/flight.mcap"
-    sleep 0.5; kill -TERM "${pids[1]}"; wait "${pids[1]}" || fail "the window recorder failed"
+    wait "${pids[1]}" || fail "the window recorder failed"
+    grep -q "dynamics role leaving" "$work/window.txt" || fail "the window recorder ended otherwise: $(cat "$work/window.txt")"
     check "$work/window.mcap" --series > "$work/w.json" || fail "JS reader refused the window recording"
     /usr/bin/python3 - "$work/w.json" <<'PY'
 import json, sys
