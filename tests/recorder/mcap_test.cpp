@@ -241,5 +241,30 @@ TEST(McapRobustness, RandomByteFlipsAreRefusedOrReadButNeverCrash) {
   EXPECT_GT(refused, 2900);
 }
 
+TEST(McapRobustness, AChunkClaimingAHugeSizeIsRefusedWithoutAllocatingIt) {
+  const Fixture f(200, 13);
+  const std::string path = temp_path("huge.mcap");
+  WriterOptions options;
+  options.chunk_messages = 50;
+  f.write(path, options);
+  const Recording r = read_file(path);
+  std::vector<std::uint8_t> b = read_whole_file(path);
+  std::filesystem::remove(path);
+  // uncompressed_size sits 16 bytes into the chunk's content; the reader must see the lie
+  // before it allocates.
+  for (std::uint64_t claimed : {std::uint64_t{1} << 29, std::uint64_t{1} << 40, ~std::uint64_t{0}}) {
+    std::vector<std::uint8_t> bad = b;
+    const std::size_t field = r.chunks[1].index.chunk_start_offset + 9 + 16;
+    for (int i = 0; i < 8; ++i) bad[field + i] = static_cast<std::uint8_t>(claimed >> (8 * i));
+    try {
+      read_bytes(bad);
+      FAIL() << "a chunk claiming " << claimed << " bytes was accepted";
+    } catch (const FormatError& e) {
+      EXPECT_NE(std::string(e.what()).find("Chunk record"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(salvage_bytes(bad).recording.messages.size(), 50u) << "the chunk before it survives";
+  }
+}
+
 }  // namespace
 }  // namespace flight::mcap

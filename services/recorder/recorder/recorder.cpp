@@ -58,6 +58,7 @@ RecordResult run(const RecorderOptions& o, bus::Participant& participant) {
   mcap::Writer file(o.out_path, o.mcap);
   for (const auto& schema : flight_schemas()) file.add_schema(schema);
   for (const auto& s : subscriptions) file.add_channel(s.layout.channel);
+  file.flush_chunk();  // header, schemas and channels on disk before the first message
 
   RecordResult result;
   for (const auto& s : subscriptions) result.counts[s.layout.channel.topic] = 0;

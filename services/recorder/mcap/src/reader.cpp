@@ -3,6 +3,7 @@
 #include "encoding.hpp"
 #include "mcap/writer.hpp"
 
+#define ZSTD_STATIC_LINKING_ONLY  // ZSTD_decompressBound
 #include <zstd.h>
 
 #include <algorithm>
@@ -144,12 +145,19 @@ Statistics parse_statistics(const RawRecord& r) {
 std::vector<std::uint8_t> decompress(Cursor& c, const std::string& compression,
                                      std::span<const std::uint8_t> compressed, std::uint64_t size) {
   if (size > largest_chunk) c.fail("uncompressed size " + std::to_string(size) + " bytes is beyond reason");
-  if (compression.empty()) return {compressed.begin(), compressed.end()};
+  if (compression.empty()) {
+    if (compressed.size() != size) c.fail("an uncompressed chunk whose sizes disagree");
+    return {compressed.begin(), compressed.end()};
+  }
   if (compression != "zstd") c.fail("compression \"" + compression + "\" is not supported (zstd or none)");
   const unsigned long long framed = ZSTD_getFrameContentSize(compressed.data(), compressed.size());
   if (framed == ZSTD_CONTENTSIZE_ERROR) c.fail("the zstd frame is damaged");
   if (framed != ZSTD_CONTENTSIZE_UNKNOWN && framed != size)
     c.fail("the zstd frame holds " + std::to_string(framed) + " bytes, the chunk says " + std::to_string(size));
+  // Never allocate more than the compressed bytes can possibly expand to.
+  const unsigned long long bound = ZSTD_decompressBound(compressed.data(), compressed.size());
+  if (bound == ZSTD_CONTENTSIZE_ERROR || size > bound)
+    c.fail("the chunk says " + std::to_string(size) + " bytes, more than its zstd frames can hold");
   std::vector<std::uint8_t> out(static_cast<std::size_t>(size));
   const std::size_t got = ZSTD_decompress(out.data(), out.size(), compressed.data(), compressed.size());
   if (ZSTD_isError(got)) c.fail(std::string("zstd: ") + ZSTD_getErrorName(got));
