@@ -2,7 +2,7 @@
 # Builds the project (deploy/setup.sh) and runs every benchmark in bench/, each printing one
 # JSON line per figure on stdout (progress and notes go to stderr). Benchmarks measure; they
 # never fail on speed.
-#   deploy/bench.sh [--only NAME]   NAME: dynamics, bemt, lockstep, mesh, solver
+#   deploy/bench.sh [--only NAME]   NAME: dynamics, bemt, pingpong, lockstep, mesh, solver
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 only=""
@@ -18,6 +18,8 @@ run() {  # name command...
 }
 run dynamics "$build/bench/dynamics/dynamics_bench"
 run bemt "$build/bench/bemt/bemt_bench"
+run pingpong "$build/bench/bus/bus_pingpong" fastdds 5000 161
+run pingpong "$build/bench/bus/bus_pingpong" cyclone 5000 162
 run lockstep "$here/bench/lockstep/lockstep_bench.sh"
 run mesh "$build/bench/cfd_mesh/cfd_mesh_bench"
 run solver "$build/bench/cfd/bench_solver"

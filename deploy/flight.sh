@@ -101,11 +101,33 @@ pid[monitor]=$!
     > "$out/recorder.txt" 2> "$out/recorder.log" &
 pid[recorder]=$!
 
+# Wait for every process. Once one has failed, the others stop by themselves within their
+# step timeout (they notice the failed role); whatever still runs after that grace is killed,
+# so a flight never hangs.
+grace=$(( ${step_timeout:-10} + 10 ))  # [s]
 status=0
 failed=()
-for role in dynamics autopilot fluid monitor recorder; do
-  [[ -n "${pid[$role]:-}" ]] || continue
-  if ! wait "${pid[$role]}"; then status=1; failed+=("$role"); fi
+declare -A done_role=()
+failed_at=""
+while ((${#done_role[@]} < ${#pid[@]})); do
+  for role in "${!pid[@]}"; do
+    [[ -n "${done_role[$role]:-}" ]] && continue
+    kill -0 "${pid[$role]}" 2>/dev/null && continue
+    done_role[$role]=1
+    if ! wait "${pid[$role]}"; then
+      status=1; failed+=("$role"); failed_at="${failed_at:-$SECONDS}"
+    fi
+  done
+  if [[ -n "$failed_at" ]] && (( SECONDS - failed_at > grace )); then
+    for role in "${!pid[@]}"; do
+      [[ -n "${done_role[$role]:-}" ]] && continue
+      echo "flight.sh: $role did not stop within ${grace} s of the failure of ${failed[0]}: killing it" >&2
+      kill -9 "${pid[$role]}" 2>/dev/null || true
+      wait "${pid[$role]}" 2>/dev/null || true
+      done_role[$role]=1; failed+=("$role")
+    done
+  fi
+  sleep 0.2
 done
 for role in dynamics autopilot fluid recorder; do
   [[ -s "$out/$role.log" ]] && sed "s/^/[$role] /" "$out/$role.log" >&2
