@@ -143,12 +143,15 @@ analysis::FlightSummary run(const MonitorOptions& o, bus::Participant& participa
   const Scenario scenario = load_scenario(o.service.scenario_path);
   std::filesystem::create_directories(o.out_dir);
 
+  // An observer: take messages in batches instead of waking for each (lock-step overhead).
+  bus::RoleTimeouts timeouts = o.service.timeouts;
+  timeouts.observer_poll = std::chrono::milliseconds(5);
   bus::Reader<msg::RunInfo> info_in(participant, bus::QosProfile::latched);
-  bus::StepReader<msg::VehicleState> state_in(participant, "dynamics", o.service.timeouts);
-  bus::StepReader<msg::RotorCommand> command_in(participant, "autopilot", o.service.timeouts);
-  bus::StepReader<msg::AutopilotStatus> status_in(participant, "autopilot", o.service.timeouts);
-  bus::StepReader<msg::BodyLoads> loads_in(participant, "fluid", o.service.timeouts);
-  bus::StepReader<msg::FluidStatus> fluid_in(participant, "fluid", o.service.timeouts);
+  bus::StepReader<msg::VehicleState> state_in(participant, "dynamics", timeouts);
+  bus::StepReader<msg::RotorCommand> command_in(participant, "autopilot", timeouts);
+  bus::StepReader<msg::AutopilotStatus> status_in(participant, "autopilot", timeouts);
+  bus::StepReader<msg::BodyLoads> loads_in(participant, "fluid", timeouts);
+  bus::StepReader<msg::FluidStatus> fluid_in(participant, "fluid", timeouts);
   bus::wait_for_matches(
       {{[&] { return state_in.matched_writers(); }, 1, "VehicleState writer (dynamics)"},
        {[&] { return command_in.matched_writers(); }, 1, "RotorCommand writer (autopilot)"},

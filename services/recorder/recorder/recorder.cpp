@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <memory>
+#include <thread>
 
 namespace flight::recorder {
 
@@ -111,7 +112,9 @@ RecordResult run(const RecorderOptions& o, bus::Participant& participant) {
       end.on_pacer_left(now);
       result.why_ended = "the dynamics role leaving before the last step";
     }
-    states.reader->wait_for_data(std::chrono::milliseconds(2));
+    // An observer: sleep and take a batch rather than wake for every message, which would
+    // take the cores from the lock-step (the history holds 1000 steps).
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   file.close();
   for (const auto& [topic, count] : result.counts) result.messages += count;

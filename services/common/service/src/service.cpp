@@ -59,7 +59,7 @@ void add_service_flags(CLI::App& app, ServiceOptions& o) {
   app.add_option_function<int>(
          "--spin-us",
          [&o](int us) { o.timeouts.spin = std::chrono::microseconds(us); },
-         "microseconds to poll for a step's input before blocking (default 200)")
+         "microseconds to poll for a step's input before blocking (default 0)")
       ->check(CLI::Range(0, 100000));
   app.add_option("--stats", o.stats_path, "write this service's wall-clock statistics (JSON) here");
 }

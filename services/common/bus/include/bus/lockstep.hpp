@@ -24,10 +24,14 @@ class LockstepError : public std::runtime_error {
 struct RoleTimeouts {
   std::chrono::milliseconds match{std::chrono::seconds(30)};  // all roles present at start
   std::chrono::milliseconds step{std::chrono::seconds(10)};   // one step's input from a role
-  // Poll for the next step this long before blocking: a blocked reader costs a wake-up of
-  // tens of microseconds per hop, three hops a step; a short poll saves it when the peers
-  // answer fast (bemt) and costs nothing measurable when they are slow (CFD).
-  std::chrono::microseconds spin{200};
+  // Poll for the next step this long before blocking. Off by default: with two processes a
+  // short poll saves the wake-up of a blocked reader, but a flight runs three services and
+  // two observers on two cores, where a polling reader takes the core from the one that
+  // computes (bench/lockstep: 227 us overhead per step without, 282 us with 200 us polls).
+  std::chrono::microseconds spin{0};
+  // Observers (monitor, recorder) need not wake for every message: with a poll period they
+  // sleep that long between looks and take what came in a batch (the history holds 1000).
+  std::chrono::microseconds observer_poll{0};
 };
 
 // What a service waits for before the first step: each entry is a reader or writer and the
@@ -89,6 +93,10 @@ class StepReader {
                             " for step " + std::to_string(expected) + " within " +
                             std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(limit).count()) +
                             " ms");
+      if (timeouts_.observer_poll.count() > 0) {
+        std::this_thread::sleep_for(timeouts_.observer_poll);
+        continue;
+      }
       // Short slices so that a vanished producer is noticed without waiting the full timeout.
       reader_.wait_for_data(std::min<clock::duration>(deadline - now, std::chrono::milliseconds(100)));
     }
