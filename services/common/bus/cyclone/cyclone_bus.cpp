@@ -324,29 +324,32 @@ class CycloneParticipant final : public Participant {
 
   std::unique_ptr<RawWriter> create_writer(const TopicDescription& topic,
                                            QosProfile profile) override {
-    dds_qos_t* qos = make_qos(profile);
-    const dds_entity_t writer = dds_create_writer(participant_, topic_for(topic), qos, nullptr);
-    dds_delete_qos(qos);
-    if (writer < 0)
-      throw BusError("Cyclone DDS: cannot create a writer on " + std::string(topic.topic_name) +
-                     ": " + dds_error(writer));
+    const dds_entity_t writer = create_endpoint(dds_create_writer, "writer", topic, profile);
     return std::make_unique<CycloneWriter>(writer, std::string(topic.topic_name));
   }
 
   std::unique_ptr<RawReader> create_reader(const TopicDescription& topic,
                                            QosProfile profile) override {
-    dds_qos_t* qos = make_qos(profile);
-    const dds_entity_t reader = dds_create_reader(participant_, topic_for(topic), qos, nullptr);
-    dds_delete_qos(qos);
-    if (reader < 0)
-      throw BusError("Cyclone DDS: cannot create a reader on " + std::string(topic.topic_name) +
-                     ": " + dds_error(reader));
+    const dds_entity_t reader = create_endpoint(dds_create_reader, "reader", topic, profile);
     return std::make_unique<CycloneReader>(participant_, reader);
   }
 
   std::string vendor() const override { return "cyclone"; }
 
  private:
+  // dds_create_writer or dds_create_reader on the topic with the profile's QoS.
+  template <class Create>
+  dds_entity_t create_endpoint(Create create, const char* kind, const TopicDescription& topic,
+                               QosProfile profile) {
+    dds_qos_t* qos = make_qos(profile);
+    const dds_entity_t endpoint = create(participant_, topic_for(topic), qos, nullptr);
+    dds_delete_qos(qos);
+    if (endpoint < 0)
+      throw BusError(std::string("Cyclone DDS: cannot create a ") + kind + " on " +
+                     std::string(topic.topic_name) + ": " + dds_error(endpoint));
+    return endpoint;
+  }
+
   dds_entity_t topic_for(const TopicDescription& description) {
     const std::string name(description.topic_name);
     if (auto it = topics_.find(name); it != topics_.end()) return it->second;
