@@ -265,6 +265,19 @@ def generate(structs, idl_sources):
                 w(f"{indent}}}")
         w("}")
         w("")
+    # Value visitors without names (cheap enough for every message of the lock-step).
+    for s in structs:
+        w(f"template <class Visitor>")
+        w(f"void visit_values(const {s.name}& m, Visitor&& v) {{")
+        for f in s.fields:
+            leaf = (lambda e, f=f: f"visit_values({e}, v);" if f.type_name in by_name else f"v({e});")
+            if not f.dims:
+                w("  " + leaf(f"m.{f.name}"))
+                continue
+            for line in element_loops(f, f"m.{f.name}", lambda e, f=f: [leaf(e)]):
+                w(line.replace("auto&", "const auto&"))
+        w("}")
+        w("")
     w("}  // namespace " + module + "::msg")
     w("")
     # Traits and the topic list.

@@ -54,4 +54,21 @@ TEST(InprocFlight, HoverFlightRunsEveryStepAndHoldsAltitude) {
   EXPECT_EQ(lines, 2002u) << "header + steps 0..2000";
 }
 
+TEST(InprocFlight, RotorSpeedOutsideTheVehicleLimitsIsRefusedNamingTheRotor) {
+  const Vehicle vehicle = load_vehicle(std::string(FLIGHT_SOURCE_DIR) + "/vehicles/sd03.json");
+  msg::RotorCommand command;
+  command.step = 7;
+  command.rotor_speed.fill(200.0);
+  EXPECT_NO_THROW(fluid_service::check_rotor_speeds(vehicle, command));
+  command.rotor_speed[5] = vehicle.propeller_of(vehicle.rotors[5]).max_speed_rad_s + 1.0;
+  try {
+    fluid_service::check_rotor_speeds(vehicle, command);
+    FAIL() << "a speed above the limit was accepted";
+  } catch (const bus::LockstepError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("step 7: rotor 5 (RR_lower)"), std::string::npos) << what;
+    EXPECT_NE(what.find("outside the vehicle's limits"), std::string::npos) << what;
+  }
+}
+
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace {
 
 using namespace flight;
@@ -81,6 +83,22 @@ TEST(Lockstep, RepeatedStepWithOtherContentIsRefused) {
   in.wait_for(0);
   const std::string e = error_of([&] { in.wait_for(1); });
   EXPECT_NE(e.find("out of order or repeated"), std::string::npos) << e;
+}
+
+TEST(Lockstep, MessageWithANonFiniteValueIsRefusedNamingTheField) {
+  auto p = bus::make_participant(inproc(19));
+  bus::Writer<msg::RotorCommand> out(*p, bus::QosProfile::step_stream);
+  bus::StepReader<msg::RotorCommand> in(*p, "autopilot", short_timeouts());
+  auto bad = command(0);
+  bad.rotor_speed[3] = std::nan("");
+  out.write(bad);
+  const std::string e = error_of([&] { in.wait_for(0); });
+  EXPECT_NE(e.find("RotorCommand from the autopilot role, step 0: rotor_speed[3] is not a finite number"),
+            std::string::npos) << e;
+  auto infinite = command(0);
+  infinite.time = INFINITY;
+  EXPECT_EQ(bus::first_non_finite_field(infinite).value_or(""), "time");
+  EXPECT_FALSE(bus::first_non_finite_field(command(0)).has_value());
 }
 
 TEST(Lockstep, SilentRoleStopsTheFlightAfterItsTimeout) {

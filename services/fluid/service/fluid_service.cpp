@@ -35,6 +35,19 @@ std::unique_ptr<Fidelity> make_fidelity(const service::ServiceOptions& o) {
                     "use --fidelity bemt");
 }
 
+void check_rotor_speeds(const Vehicle& vehicle, const msg::RotorCommand& command) {
+  for (std::size_t i = 0; i < vehicle.rotors.size(); ++i) {
+    const Propeller& p = vehicle.propeller_of(vehicle.rotors[i]);
+    const double speed = command.rotor_speed[i];
+    if (speed < p.min_speed_rad_s || speed > p.max_speed_rad_s)
+      throw bus::LockstepError("RotorCommand from the autopilot role, step " + std::to_string(command.step) +
+                               ": rotor " + std::to_string(i) + " (" + vehicle.rotors[i].name + ") speed " +
+                               std::to_string(speed) + " rad/s is outside the vehicle's limits [" +
+                               std::to_string(p.min_speed_rad_s) + ", " + std::to_string(p.max_speed_rad_s) +
+                               "] rad/s; the command is refused");
+  }
+}
+
 msg::BodyLoads to_message(std::uint64_t step, double time_s, const fluid::AeroLoads& loads) {
   msg::BodyLoads m;
   m.step = step;
@@ -73,6 +86,7 @@ std::uint64_t run(const service::ServiceOptions& o, bus::Participant& participan
   for (std::uint64_t k = 0;; ++k) {
     const msg::VehicleState state = state_in.wait_for(k);
     const msg::RotorCommand command = command_in.wait_for(k);
+    check_rotor_speeds(vehicle, command);
     const auto start = std::chrono::steady_clock::now();
     stats.begin_compute();
     fluid::BodyMotion motion;

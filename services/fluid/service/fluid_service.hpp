@@ -6,6 +6,7 @@
 #include "service/service.hpp"
 
 #include "fluid/loads.hpp"
+#include "flight/vehicle.hpp"
 
 #include <memory>
 #include <span>
@@ -25,6 +26,10 @@ class Fidelity {
 };
 
 std::unique_ptr<Fidelity> make_fidelity(const service::ServiceOptions& options);
+
+// Refuses a command whose speeds lie outside each rotor's propeller limits (ConfigError-free:
+// a LockstepError naming the rotor, the speed and the limits), so it is never flown.
+void check_rotor_speeds(const Vehicle& vehicle, const msg::RotorCommand& command);
 
 // Copies loads into the message (rotor arrays in RotorCommand order).
 msg::BodyLoads to_message(std::uint64_t step, double time_s, const fluid::AeroLoads& loads);

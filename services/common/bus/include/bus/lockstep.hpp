@@ -8,7 +8,10 @@
 #include "bus/bus.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdint>
+#include <optional>
+#include <type_traits>
 #include <functional>
 #include <string>
 #include <thread>
@@ -42,6 +45,23 @@ struct MatchRequirement {
   std::string description;       // e.g. "VehicleState readers (autopilot, fluid)"
 };
 
+// The first field of a message that is NaN or infinite ("rotor_speed[3]"), if any: such a
+// message is refused, never integrated.
+template <class T>
+std::optional<std::string> first_non_finite_field(const T& message) {
+  bool finite = true;  // fast path: no field names built unless something is wrong
+  msg::visit_values(message, [&finite](const auto& value) {
+    if constexpr (std::is_floating_point_v<std::decay_t<decltype(value)>>) finite = finite && std::isfinite(value);
+  });
+  if (finite) return std::nullopt;
+  std::optional<std::string> bad;
+  msg::visit_fields(message, [&bad](const std::string& name, const auto& value) {
+    if constexpr (std::is_floating_point_v<std::decay_t<decltype(value)>>)
+      if (!bad && !std::isfinite(value)) bad = name;
+  });
+  return bad;
+}
+
 // Blocks until every requirement holds; throws LockstepError listing what is missing.
 void wait_for_matches(const std::vector<MatchRequirement>& requirements,
                       std::chrono::milliseconds timeout, const std::string& who);
@@ -73,6 +93,10 @@ class StepReader {
               (message->step > expected ? " (a gap: messages were lost)"
                                         : " (out of order or repeated with other content)"));
         }
+        if (auto field = first_non_finite_field(*message))
+          throw LockstepError(std::string(topic()) + " from the " + role_ + " role, step " +
+                              std::to_string(expected) + ": " + *field +
+                              " is not a finite number; the message is refused");
         previous_ = *message;
         producer_seen_ = true;
         return *message;
