@@ -90,6 +90,29 @@ check(s["altitude_max_m"] - s["altitude_min_m"] < 5, "holds altitude within a fe
 print("external autopilot: radius %.2f m against %.2f m" % (s["turning_radius_m"], s["theory_radius_m"]))
 PY
     ;;
+  stop_signal_ends_the_flight_cleanly)
+    # What Ctrl-C in flight.sh does: SIGINT to dynamics, which ends the flight at its next
+    # step (state marked last); every role finishes that step and exits 0, and the recording
+    # and the report are complete.
+    fly --domain 128 --end-time 600 --out "$work/stop" &
+    launcher=$!
+    dynamics=""
+    for _ in $(seq 100); do
+      dynamics=$(pgrep -f "$work/stop/dynamics_stats.json" || true)
+      [[ -n "$dynamics" && -s "$work/stop/history.csv.partial" ]] && break
+      sleep 0.1
+    done
+    [[ -n "$dynamics" ]] || { kill "$launcher"; fail "dynamics never started"; }
+    sleep 1
+    kill -INT "$dynamics"
+    wait "$launcher" || fail "the flight did not end cleanly on SIGINT: $(cat "$work/stop"/*.log)"
+    steps=$(json "$work/stop/summary.json" steps)
+    rows=$(( $(wc -l < "$work/stop/history.csv") - 1 ))
+    (( steps > 0 && steps < 600000 )) || fail "the flight flew $steps steps"
+    (( rows == steps + 1 )) || fail "history.csv has $rows rows for $steps steps"
+    [[ -f "$work/stop/report/fig4_trajectory.png" ]] || fail "no report after a stopped flight"
+    echo "stopped after $steps steps"
+    ;;
   *) fail "unknown case $1" ;;
 esac
 echo "PASSED: $1"
