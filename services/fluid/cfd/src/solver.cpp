@@ -93,6 +93,12 @@ void Solver::choose_global_pseudo_time_step() {
   global_dtau_ = *std::min_element(block_sum_.begin(), block_sum_.end());
 }
 
+void Solver::set_rigid_motion(const Vec3& velocity, const Vec3& angular_velocity) {
+  frame_angular_velocity_ = angular_velocity;
+  for (Index f = 0; f < mesh_.face_count(); ++f)
+    grid_speed_normal_[f] = (velocity + angular_velocity.cross(mesh_.face_centroid[f])).dot(geometry_.unit_normal[f]);
+}
+
 double Solver::update_cells(int stage, const BackwardDifference& bdf) {
   const Index cells = mesh_.cell_count();
   const Index blocks = static_cast<Index>(block_sum_.size());
@@ -120,6 +126,10 @@ double Solver::update_cells(int stage, const BackwardDifference& bdf) {
         for (int k = 0; k < variable_count; ++k) residual[k] += sign * flux[k];
         wave_area += face_wave_area_[f];
       }
+      // Rotating body axes: the absolute momentum's components change by -omega x (rho u).
+      const Vec3 momentum(q_[c][1], q_[c][2], q_[c][3]);
+      const Vec3 axes_rotation = mesh_.cell_volume[c] * frame_angular_velocity_.cross(momentum);
+      for (int k = 0; k < 3; ++k) residual[1 + k] += axes_rotation[k];
       if (stage == 0) {
         q_stage0_[c] = q_[c];
         dtau_[c] = local ? cfl * mesh_.cell_volume[c] / wave_area : global_dtau;

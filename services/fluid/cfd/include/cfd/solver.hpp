@@ -75,6 +75,16 @@ class Solver {
   // x_dot.n per face [c] (the face's normal speed), zero for a fixed mesh.
   std::span<double> face_grid_speed() { return grid_speed_normal_; }
 
+  // Moving computational domain (the paper's MCD, section 2.2): the whole mesh moves rigidly
+  // with the body. The solver works in the mesh's (body) axes with the absolute velocity, so
+  // the grid speed of face f is (V + omega x x_f) . n_f, and the rotation of the axes adds
+  // the momentum source -omega x (rho u). Velocity V and angular velocity omega are in body
+  // axes [c, c/L]; the far-field state (set_free_stream) is in body axes too. Because the mesh
+  // never deforms, volumes are constant and the geometric conservation law reduces to
+  // sum_f S_f = 0 and sum_f x_f x S_f = 0 per cell, which the planar faces satisfy to
+  // round-off: a fluid at rest stays at rest under any motion.
+  void set_rigid_motion(const Vec3& velocity, const Vec3& angular_velocity);
+
   // One physical step of dual time stepping (TimeMode::dual_time_bdf2).
   IterationReport step(double dt);
   // Pseudo-time iterations without a physical term (TimeMode::steady), until the density
@@ -94,6 +104,7 @@ class Solver {
 
   std::size_t bytes_allocated() const;
   const SolverConfig& config() const { return config_; }
+  const Vec3& frame_angular_velocity() const { return frame_angular_velocity_; }
 
  private:
   void evaluate_fluxes();
@@ -110,6 +121,7 @@ class Solver {
   FaceGeometry geometry_;
   Primitive free_stream_;
   std::vector<double> grid_speed_normal_;
+  Vec3 frame_angular_velocity_ = Vec3::Zero();  // [c/L] rotation of the body axes
   std::vector<double> inverse_volume_;
 
   std::vector<Conserved> q_, q_stage0_, q_n_, q_nm1_;
