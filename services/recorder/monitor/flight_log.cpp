@@ -22,16 +22,6 @@ void put(std::ofstream& out, double v) {
   out << buffer;
 }
 
-void write_json_atomically(const std::string& path, const nlohmann::json& j) {
-  const std::string temp = path + ".tmp";
-  {
-    std::ofstream out(temp);
-    out << j.dump(2) << "\n";
-    if (!out) throw std::runtime_error("cannot write " + temp);
-  }
-  std::filesystem::rename(temp, path);
-}
-
 class Progress {
  public:
   Progress(bool enabled, std::uint64_t steps) : enabled_(enabled), steps_(steps), tty_(isatty(2)) {}
@@ -220,7 +210,7 @@ analysis::FlightSummary run(const MonitorOptions& o, bus::Participant& participa
       {"altitude_min_m", s.altitude_min_m},
       {"altitude_max_m", s.altitude_max_m},
   };
-  write_json_atomically(o.out_dir + "/summary.json", j);
+  service::write_json_atomically(o.out_dir + "/summary.json", j);
   return s;
 }
 

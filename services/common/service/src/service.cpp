@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <csignal>
+#include <filesystem>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -107,16 +108,20 @@ bool stop_requested() { return stop_flag.load(); }
 void Stats::write(const std::string& path, const std::string& role) const {
   if (path.empty()) return;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  nlohmann::json j = {{"role", role},
-                      {"steps", steps_},
-                      {"compute_s", compute_seconds()},
-                      {"wall_s", wall}};
+  write_json_atomically(path, {{"role", role},
+                               {"steps", steps_},
+                               {"compute_s", compute_seconds()},
+                               {"wall_s", wall}});
+}
+
+void write_json_atomically(const std::string& path, const nlohmann::json& document) {
   const std::string temp = path + ".tmp";
   {
     std::ofstream out(temp);
-    out << j.dump(2) << "\n";
+    out << document.dump(2) << "\n";
+    if (!out) throw std::runtime_error("cannot write " + temp);
   }
-  std::rename(temp.c_str(), path.c_str());
+  std::filesystem::rename(temp, path);
 }
 
 std::string hash_files(const std::vector<std::string>& paths) {

@@ -7,6 +7,7 @@
 #include "bus/lockstep.hpp"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <atomic>
 #include <chrono>
@@ -62,6 +63,10 @@ class Stats {
   std::chrono::steady_clock::duration compute_{};
   std::uint64_t steps_ = 0;
 };
+
+// Writes a JSON document to path through a temporary file and a rename, so a reader never
+// sees half a file; throws std::runtime_error naming the file when it cannot be written.
+void write_json_atomically(const std::string& path, const nlohmann::json& document);
 
 // The default location of a project file (scenarios/turn.json, vehicles/sd03.json, ...).
 std::string project_file(const std::string& relative);
