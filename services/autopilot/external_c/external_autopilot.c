@@ -4,12 +4,17 @@
  *   - subscribe to VehicleState, publish RotorCommand, both reliable, transient-local,
  *     keep-last 1000, plain CDR (XCDR1);
  *   - answer every VehicleState step k with one RotorCommand carrying the same step and time;
+ *   - before going on from the first command, wait until the readers of RotorCommand (the
+ *     fluid, and the monitor and recorder of deploy/flight.sh: --readers, default 3) are
+ *     matched and have acknowledged it, so that no reader joins after the first steps left
+ *     the keep-last history;
  *   - stop after the state marked `last`.
  * It flies the paper's turn (accelerate to 60 km/h, bank 30 deg, turn 90 deg, straight) with a
  * simple cascade whose gains come from pole placement on the SISO models of the paper's eqs.
  * 9-12, for the default vehicle (vehicles/sd03.json; its constants below, overridable).
  *
- *   external_autopilot [--domain ID] [--hover-speed RAD_S] [--bank-deg DEG] [--speed-kmh KMH]
+ *   external_autopilot [--domain ID] [--readers N] [--hover-speed RAD_S] [--bank-deg DEG]
+ *                      [--speed-kmh KMH]
  * Cyclone reads its configuration from CYCLONEDDS_URI (deploy/dds/cyclonedds.xml).
  */
 #include "flight.h"
@@ -93,11 +98,25 @@ static void check(dds_return_t rc, const char* what) {
   }
 }
 
+/* Waits up to 60 s until `wanted` readers are matched with the writer. */
+static void wait_for_readers(dds_entity_t writer, int wanted) {
+  for (int tries = 0; tries < 6000; ++tries) {
+    dds_publication_matched_status_t status;
+    check(dds_get_publication_matched_status(writer, &status), "dds_get_publication_matched_status");
+    if ((int)status.current_count >= wanted) return;
+    dds_sleepfor(DDS_MSECS(10));
+  }
+  fprintf(stderr, "external_autopilot: fewer than %d RotorCommand readers matched within 60 s\n", wanted);
+  exit(3);
+}
+
 int main(int argc, char** argv) {
   int domain = 0;
+  int readers = 3; /* fluid, monitor, recorder */
   double bank = 30.0 * PI / 180.0, target_speed = 60.0 / 3.6, tolerance = 2.0 / 3.6;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!strcmp(argv[i], "--domain")) domain = atoi(argv[i + 1]);
+    else if (!strcmp(argv[i], "--readers")) readers = atoi(argv[i + 1]);
     else if (!strcmp(argv[i], "--hover-speed")) hover_speed = atof(argv[i + 1]);
     else if (!strcmp(argv[i], "--bank-deg")) bank = atof(argv[i + 1]) * PI / 180.0;
     else if (!strcmp(argv[i], "--speed-kmh")) target_speed = atof(argv[i + 1]) / 3.6;
@@ -222,7 +241,12 @@ int main(int argc, char** argv) {
       command.rotor_speed[i] = clamp(hover_speed + throttle + roll_sign[i] * aileron +
                                          pitch_sign[i] * elevator + yaw_sign[i] * rudder,
                                      min_speed, max_speed);
+    if (steps == 0) wait_for_readers(writer, readers);
     check(dds_write(writer, &command), "dds_write(RotorCommand)");
+    if (steps == 0 && dds_wait_for_acks(writer, DDS_SECS(60)) != DDS_RETCODE_OK) {
+      fprintf(stderr, "external_autopilot: the first RotorCommand was not acknowledged within 60 s\n");
+      return 3;
+    }
     ++steps;
     if (state.last) break;
   }

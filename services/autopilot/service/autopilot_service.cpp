@@ -61,8 +61,8 @@ std::uint64_t run(const service::ServiceOptions& o, bus::Participant& participan
                              scenario.time_step_s, scenario.gravity_m_s2);
 
   bus::StepReader<msg::VehicleState> state_in(participant, "dynamics", o.timeouts);
-  bus::Writer<msg::RotorCommand> command_out(participant, bus::QosProfile::step_stream);
-  bus::Writer<msg::AutopilotStatus> status_out(participant, bus::QosProfile::step_stream);
+  bus::StepWriter<msg::RotorCommand> command_out(participant, "autopilot", o.timeouts);
+  bus::StepWriter<msg::AutopilotStatus> status_out(participant, "autopilot", o.timeouts);
   bus::wait_for_matches(
       {{[&] { return command_out.matched_readers(); }, 1 + o.observers, "RotorCommand readers (fluid)"},
        {[&] { return status_out.matched_readers(); }, o.observers, "AutopilotStatus readers (observers)"},

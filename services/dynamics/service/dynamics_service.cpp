@@ -57,7 +57,7 @@ std::uint64_t run(const service::ServiceOptions& o, bus::Participant& participan
                                  vehicle.mass_properties.inertia_kg_m2,
                                  Eigen::Vector3d(0.0, -scenario.gravity_m_s2, 0.0));
 
-  bus::Writer<msg::VehicleState> state_out(participant, bus::QosProfile::step_stream);
+  bus::StepWriter<msg::VehicleState> state_out(participant, "dynamics", o.timeouts);
   bus::Writer<msg::RunInfo> info_out(participant, bus::QosProfile::latched);
   bus::StepReader<msg::BodyLoads> loads_in(participant, "fluid", o.timeouts);
   bus::Reader<msg::FlightControl> control_in(participant, bus::QosProfile::step_stream);

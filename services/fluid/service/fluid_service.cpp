@@ -72,8 +72,8 @@ std::uint64_t run(const service::ServiceOptions& o, bus::Participant& participan
 
   bus::StepReader<msg::VehicleState> state_in(participant, "dynamics", o.timeouts);
   bus::StepReader<msg::RotorCommand> command_in(participant, "autopilot", o.timeouts);
-  bus::Writer<msg::BodyLoads> loads_out(participant, bus::QosProfile::step_stream);
-  bus::Writer<msg::FluidStatus> status_out(participant, bus::QosProfile::step_stream);
+  bus::StepWriter<msg::BodyLoads> loads_out(participant, "fluid", o.timeouts);
+  bus::StepWriter<msg::FluidStatus> status_out(participant, "fluid", o.timeouts);
   bus::wait_for_matches(
       {{[&] { return loads_out.matched_readers(); }, 1 + o.observers, "BodyLoads readers (dynamics)"},
        {[&] { return status_out.matched_readers(); }, o.observers, "FluidStatus readers (observers)"},

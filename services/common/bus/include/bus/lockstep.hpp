@@ -137,4 +137,41 @@ class StepReader {
   bool producer_seen_ = false;  // a producer that was never matched has not "left"
 };
 
+// Writes one per-step topic. The first message is not left behind until every matched reader
+// has acknowledged it: a writer counts a reader as matched when it has discovered it, but that
+// reader may not have discovered the writer yet, and a producer that ran on could push the
+// first steps out of its keep-last history before the reader can receive them (an observer of
+// a fast flight on a loaded machine lost its first 158 states so). One round trip, once.
+template <class T>
+class StepWriter {
+ public:
+  StepWriter(Participant& participant, std::string own_role, RoleTimeouts timeouts)
+      : writer_(participant, QosProfile::step_stream),
+        role_(std::move(own_role)),
+        timeouts_(timeouts) {}
+
+  void write(const T& message) {
+    writer_.write(message);
+    if (!first_written_) {
+      first_written_ = true;
+      if (!writer_.wait_for_acknowledgments(timeouts_.match))
+        throw LockstepError(role_ + ": the first " + std::string(topic()) + " (step " +
+                            std::to_string(message.step) + ") was not acknowledged by its " +
+                            std::to_string(writer_.matched_readers()) + " matched readers within " +
+                            std::to_string(timeouts_.match.count()) + " ms");
+    }
+  }
+  int matched_readers() const { return writer_.matched_readers(); }
+  bool wait_for_acknowledgments(std::chrono::nanoseconds timeout) {
+    return writer_.wait_for_acknowledgments(timeout);
+  }
+  static constexpr std::string_view topic() { return TopicTraits<T>::topic_name; }
+
+ private:
+  Writer<T> writer_;
+  std::string role_;
+  RoleTimeouts timeouts_;
+  bool first_written_ = false;
+};
+
 }  // namespace flight::bus
