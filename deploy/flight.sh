@@ -4,12 +4,17 @@
 #
 #   deploy/flight.sh [--scenario FILE] [--fidelity bemt|resolved] [--end-time S] [--out DIR]
 #                    [--dds fastdds|cyclone] [--dds-fluid V] [--dds-dynamics V]
-#                    [--dds-autopilot V] [--dds-monitor V] [--domain ID] [--no-setup] [--quiet]
+#                    [--dds-autopilot V] [--dds-monitor V] [--domain ID|auto] [--no-setup] [--quiet]
 #                    [--autopilot-config FILE] [--external-autopilot] [--match-timeout S]
 #
 # --external-autopilot starts everything but the built-in autopilot and waits (up to
 # --match-timeout, default 300 s then) for any DDS participant that publishes RotorCommand:
 # see the README's "External autopilot" for the contract.
+#
+# --domain auto (the default unless FLIGHT_DDS_DOMAIN is set) takes the first DDS domain id in
+# FLIGHT_DDS_DOMAINS (default 10-99) that no other flight.sh on this machine holds (a lock file
+# per domain, held until every process of the flight has exited), so that concurrent flights
+# never see each other's messages. The domain used is written to OUT/dds_domain.
 #
 # Everything the flight writes goes to --out (default flights/<scenario>-<fidelity>):
 # history.csv, summary.json, flight.mcap (every message), report/ (figures and numbers from
@@ -24,7 +29,7 @@ end_time=""
 out=""
 vendor_all="${FLIGHT_DDS_VENDOR:-fastdds}"
 declare -A vendor=()
-domain="${FLIGHT_DDS_DOMAIN:-0}"
+domain="${FLIGHT_DDS_DOMAIN:-auto}"
 setup=1
 quiet=0
 step_timeout=""
@@ -61,6 +66,31 @@ out="${out:-$here/flights/$name-$fidelity}"
 mkdir -p "$out"
 out="$(cd "$out" && pwd)"
 rm -f "$out"/history.csv "$out"/summary.json "$out"/flight.mcap "$out"/*.log "$out"/*_stats.json
+
+# One domain per flight on this machine: an exclusive lock per domain id, inherited by the
+# services (the lock is released when the last of them exits).
+lock_dir="${XDG_RUNTIME_DIR:-/tmp}/flight-dds-domains"
+mkdir -p "$lock_dir"
+take_domain() {  # id -> 0 if taken for this flight
+  exec {domain_lock}>"$lock_dir/$1.lock"
+  flock -n "$domain_lock" && return 0
+  exec {domain_lock}>&-
+  return 1
+}
+if [[ "$domain" == auto ]]; then
+  range="${FLIGHT_DDS_DOMAINS:-10-99}"
+  [[ "$range" =~ ^([0-9]+)-([0-9]+)$ ]] \
+    || { echo "flight.sh: FLIGHT_DDS_DOMAINS must be FIRST-LAST (e.g. 10-99), got '$range'" >&2; exit 2; }
+  domain=""
+  for ((d = BASH_REMATCH[1]; d <= BASH_REMATCH[2]; ++d)); do
+    if take_domain "$d"; then domain=$d; break; fi
+  done
+  [[ -n "$domain" ]] || { echo "flight.sh: every DDS domain in $range is held by another flight" >&2; exit 2; }
+else
+  [[ "$domain" =~ ^[0-9]+$ ]] || { echo "flight.sh: --domain must be a number or auto, got '$domain'" >&2; exit 2; }
+  take_domain "$domain" || { echo "flight.sh: DDS domain $domain is held by another flight on this machine" >&2; exit 2; }
+fi
+echo "$domain" > "$out/dds_domain"
 
 common=(--scenario "$scenario" --fidelity "$fidelity" --domain "$domain")
 [[ -n "$end_time" ]] && common+=(--end-time "$end_time")

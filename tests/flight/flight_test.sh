@@ -113,6 +113,27 @@ PY
     [[ -f "$work/stop/report/fig4_trajectory.png" ]] || fail "no report after a stopped flight"
     echo "stopped after $steps steps"
     ;;
+  concurrent_flights_never_cross)
+    # Two different flights at once, each on the domain the launcher picks from 130-131: each
+    # gives the history it gives alone, so neither saw a message of the other.
+    export FLIGHT_DDS_DOMAINS=130-131
+    fly --end-time 3 --out "$work/turn_alone"
+    fly --end-time 3 --scenario "$here/scenarios/hover.json" --out "$work/hover_alone"
+    fly --end-time 3 --out "$work/turn_together" & turn=$!
+    fly --end-time 3 --scenario "$here/scenarios/hover.json" --out "$work/hover_together" & hover=$!
+    wait "$turn" || fail "the turn flown together with the hover failed"
+    wait "$hover" || fail "the hover flown together with the turn failed"
+    a=$(cat "$work/turn_together/dds_domain") b=$(cat "$work/hover_together/dds_domain")
+    [[ $a != "$b" ]] || fail "both flights were given DDS domain $a"
+    cmp "$work/turn_alone/history.csv" "$work/turn_together/history.csv" || fail "the turn changed next to the hover"
+    cmp "$work/hover_alone/history.csv" "$work/hover_together/history.csv" || fail "the hover changed next to the turn"
+    # With both domains held, a third flight is refused before anything starts.
+    exec 8>"${XDG_RUNTIME_DIR:-/tmp}/flight-dds-domains/130.lock" 9>"${XDG_RUNTIME_DIR:-/tmp}/flight-dds-domains/131.lock"
+    flock -n 8 && flock -n 9 || fail "cannot hold the test's domains"
+    if fly --end-time 1 --out "$work/third" 2>"$work/third.err"; then fail "a flight started without a free domain"; fi
+    grep -q "every DDS domain in 130-131 is held" "$work/third.err" || fail "no clear refusal: $(cat "$work/third.err")"
+    echo "flights on domains $a and $b, each identical to its solo run"
+    ;;
   *) fail "unknown case $1" ;;
 esac
 echo "PASSED: $1"
