@@ -18,8 +18,8 @@ FaceGeometry build_face_geometry(const Mesh& mesh) {
   }
   geometry.boundary_kind.resize(faces - mesh.interior_face_count);
   for (const Patch& patch : mesh.patches) {
-    if (patch.kind == BoundaryKind::interface)
-      throw std::runtime_error("patch '" + patch.name + "': sliding interfaces are not supported by this solver yet");
+    // Interface faces (BoundaryKind::interface) get their fluxes from the overlap pieces of the
+    // sliding mesh (cfd/sliding_interface.hpp); the Solver refuses them without one.
     for (Index f = patch.first_face; f < patch.first_face + patch.face_count; ++f)
       geometry.boundary_kind[f - mesh.interior_face_count] = patch.kind;
   }

@@ -25,7 +25,9 @@
 #include "cfd/mesh.hpp"
 #include "cfd/physics.hpp"
 #include "cfd/residual.hpp"
+#include "cfd/sliding_interface.hpp"
 
+#include <array>
 #include <cstddef>
 #include <functional>
 #include <span>
@@ -66,6 +68,13 @@ class Solver {
   // The state starts as the paper's fluid at rest (rho = 1, p = 1/gamma, u = 0), the far-field
   // state likewise. The mesh must outlive the solver.
   Solver(const Mesh& mesh, const SolverConfig& config);
+  // The multi-axis sliding mesh (cfd/sliding_interface.hpp): the solver works on
+  // sliding.mesh(), and each step() first turns every rotating zone by its omega_i dt
+  // (SlidingMesh::rotate) and recomputes the interfaces' overlap pieces, the grid speeds and
+  // the gradient stencils of the cells that moved or touch an interface. The pieces' fluxes
+  // are added to their two cells (+ to side A, - to side B). `sliding` must outlive the solver
+  // and is changed only through it (or before it is built).
+  Solver(SlidingMesh& sliding, const SolverConfig& config);
 
   void set_free_stream(const Primitive& far_field_state) { free_stream_ = far_field_state; }
   const Primitive& free_stream() const { return free_stream_; }
@@ -84,6 +93,12 @@ class Solver {
   // sum_f S_f = 0 and sum_f x_f x S_f = 0 per cell, which the planar faces satisfy to
   // round-off: a fluid at rest stays at rest under any motion.
   void set_rigid_motion(const Vec3& velocity, const Vec3& angular_velocity);
+
+  // Re-reads the sliding mesh's geometry (after SlidingMesh::set_angles, say): overlaps,
+  // grid speeds, stencils. step() does it itself.
+  void refresh_sliding_geometry();
+  // Flux of each overlap piece of the last residual evaluation (out of cell_a), for tests.
+  const std::vector<Conserved>& piece_fluxes() const { return piece_flux_; }
 
   // One physical step of dual time stepping (TimeMode::dual_time_bdf2).
   IterationReport step(double dt);
@@ -107,7 +122,10 @@ class Solver {
   const Vec3& frame_angular_velocity() const { return frame_angular_velocity_; }
 
  private:
+  Solver(const Mesh& mesh, const SolverConfig& config, SlidingMesh* sliding);
   void evaluate_fluxes();
+  void evaluate_piece_fluxes();
+  void recompute_interface_least_squares();
   // Stage `stage` (0 or 1) of one pseudo-time iteration; returns the RMS density residual
   // (of the unsteady residual at the stage's input state).
   double update_cells(int stage, const BackwardDifference& bdf);
@@ -122,6 +140,22 @@ class Solver {
   Primitive free_stream_;
   std::vector<double> grid_speed_normal_;
   Vec3 frame_angular_velocity_ = Vec3::Zero();  // [c/L] rotation of the body axes
+  Vec3 frame_velocity_ = Vec3::Zero();          // [c] translation of the body axes
+
+  // Sliding mesh (null for a single rigid mesh).
+  SlidingMesh* sliding_ = nullptr;
+  std::vector<Vec3> unrotated_to_face_, unrotated_weight_;  // stencil vectors at zero angles
+  std::vector<Index> interface_faces_;         // boundary faces of interface patches
+  std::vector<Index> across_offset_;           // CSR per interface face: cells across, overlap weights
+  std::vector<Index> across_cell_;
+  std::vector<double> across_weight_;
+  std::vector<Index> interface_cells_;         // cells with an interface face
+  std::vector<Index> interface_cell_slot_;     // per cell: index in interface_cells_, -1 if none
+  std::vector<std::array<Vec3, variable_count>> interface_gradient_;  // limited, per interface cell
+  std::vector<Index> cell_piece_offset_, cell_piece_;  // CSR per cell: its pieces, piece order
+  std::vector<double> cell_piece_sign_;
+  std::vector<Conserved> piece_flux_;
+  std::vector<double> piece_wave_area_;
   std::vector<double> inverse_volume_;
 
   std::vector<Conserved> q_, q_stage0_, q_n_, q_nm1_;

@@ -1,0 +1,184 @@
+#pragma once
+// The multi-axis sliding mesh (issue 4 item 4, the paper's section 2.3): several zones in one
+// Mesh, each rotating zone (a rotor's cylinder) turning rigidly about its own axis every
+// physical step, and non-conforming interfaces between zones that exchange fluxes over the
+// overlaps of their faces, recomputed every step.
+//
+// How to use it (the solver does the per-step work itself):
+//
+//   Mesh mesh = read_zone_files({"fuselage_zone.msh", "rotor_0.msh", ...}, kinds);
+//   SlidingMesh sliding(std::move(mesh), {{"rotor_0", hub_point, axis, 2.5, RotationSense::counter_clockwise}, ...});
+//   Solver solver(sliding, config);       // owns nothing of the mesh; `sliding` must outlive it
+//   sliding.set_angular_speed(0, 2.6);    // any time, e.g. from the commanded rotor speed
+//   solver.set_rigid_motion(V, omega);    // the whole domain's motion, as for a single zone
+//   solver.step(dt);                      // turns every zone by omega_i dt, recomputes overlaps, marches
+//
+// A single Gmsh file whose physical volumes are the zones and whose interface surfaces are
+// shared (conforming at the start) works too: read_gmsh_elements, separate_zones_at_interfaces,
+// build_mesh.
+//
+// Interfaces. Every patch of BoundaryKind::interface holds the faces of both of its sides (a
+// patch name like interface_rotor_0 appears in both zone files); the side of a face is the zone
+// of its cell. Each interface is split into its surfaces of revolution about the rotating
+// zone's axis: planar discs or annuli (all nodes of a face at one axial position) and one
+// cylinder (the other faces). The faces of the two sides are mapped onto the common surface,
+// (u, v) in the plane for a disc, (R theta, axial) for the cylinder, clipped against each
+// other (Sutherland-Hodgman; faces are convex triangles and quadrilaterals) into overlap
+// pieces. Each piece is an extra face between a cell of side A and a cell of side B: one
+// flux, added to one and subtracted from the other, so mass, momentum and energy are
+// conserved to round-off by construction.
+//
+// Free-stream preservation. The two sides' facets are different polygons on the same curved
+// surface, so no piece area vector can be at once the share of face f of side A and of face h
+// of side B. We want both: conservation (one vector per piece) and closure (the pieces of
+// every interface face sum to that face's area vector, so every cell's surface stays closed
+// and a uniform flow stays uniform). Start from the average of the two shares,
+//   g_p = (a_p/a_f S_f - a_p/a_h S_h) / 2          (a_p the overlap area, S outward of each cell)
+// and take the smallest correction, in the norm sum_p |s_p - g_p|^2 / a_p, that makes every
+// face close: with the incidence B (+1 at the A face, -1 at the B face of each piece) the
+// constraint is B s = S, and the minimiser is s_p = g_p + a_p (lambda_f - lambda_h) with the
+// graph Laplacian solve B W B^T lambda = S - B g (W = diag a_p), one right-hand side per
+// component, by conjugate gradients. The system is singular (constants per connected
+// component) and consistent when each component's demands sum to zero, which holds when its
+// faces make closed surfaces on both sides: all the interfaces around a rotor zone together.
+// A disc and the cylinder of one interface only touch at the rim, so the components of one
+// group (the surfaces that bound one set of rotating zones) are joined by a "rim link", a
+// zero-area piece between the nearest faces of the two components across the interface,
+// that carries only the tiny mismatch of the two rims. Why a least-squares correction and not
+// an exact elimination along a spanning tree: the tree would pile the whole mismatch onto a
+// few pieces; the Laplacian spreads it smoothly and in proportion to the piece sizes, and the
+// correction vanishes where the faces conform (then g_p = S_f = -S_h exactly).
+// The grid-speed flux (the swept volume per unit time, x_dot.S) gets the same treatment with
+// a fourth right-hand side, so the geometric conservation law holds with spinning zones: the
+// rate of volume swept by the pieces of a face equals that of the face, and every cell's
+// volume stays constant as it must under rigid motion.
+//
+// Gradients (first version): the least-squares stencil of a cell keeps one entry per
+// interface face, with the overlap-weighted mean of the values and centroids of the cells
+// across it (solver.cpp); the MUSCL state on a piece is the cell's limited gradient taken to
+// the piece centroid. The limiter is not re-checked at the piece centroids.
+//
+// Not handled: interfaces whose sides do not close (a rotor zone cut by walls that the other
+// side does not have), which leave the closure defect of InterfaceDiagnostics nonzero; more
+// than one cylinder per interface; parallel (OpenMP) overlap computation.
+
+#include "cfd/gmsh_reader.hpp"
+#include "cfd/mesh.hpp"
+#include "cfd/mesh_builder.hpp"
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace cfd {
+
+// --- A multi-zone mesh --------------------------------------------------------------------
+
+// The elements of several zone files in one: nodes, cells and boundary faces appended in
+// order, zones and patches merged by name (a patch name in two files is one patch; its kinds
+// must agree).
+MeshElements join_zone_elements(const std::vector<MeshElements>& zones);
+
+// For a mesh whose zones share their interface surfaces (one Gmsh file, conforming at the
+// start): gives each zone its own copy of the nodes it shares with other zones, and each
+// interface boundary face one copy per side, so that the zones can slide.
+void separate_zones_at_interfaces(MeshElements& elements);
+
+// Reads each zone's MSH file (flight_mesh writes one per zone), joins them, builds the mesh.
+Mesh read_zone_files(const std::vector<std::string>& msh_paths, const PatchKinds& kinds);
+
+// --- Rotating zones -------------------------------------------------------------------------
+
+enum class RotationSense { counter_clockwise, clockwise };  // seen from the tip of the axis
+
+struct RotatingZone {
+  std::string zone;                   // a Zone::name of the mesh
+  Vec3 axis_point = Vec3::Zero();     // a point on the axis [L]
+  Vec3 axis = Vec3::UnitZ();          // unit axis (normalised on construction)
+  double angular_speed = 0.0;         // |omega| [rad per time unit]
+  RotationSense sense = RotationSense::counter_clockwise;
+
+  Vec3 angular_velocity() const;      // the signed omega vector [rad per time unit]
+};
+
+// One overlap of an interface face of side A with one of side B: an extra face of the flux
+// loop between cell_a and cell_b.
+struct OverlapPiece {
+  Index cell_a = 0, cell_b = 0;
+  Index face_a = 0, face_b = 0;    // the mesh faces whose overlap this is
+  Vec3 area_vector = Vec3::Zero(); // closure-corrected, out of cell_a into cell_b [L^2]
+  Vec3 centroid = Vec3::Zero();    // on the common surface [L]
+  double grid_flux = 0.0;          // x_dot . S, the swept volume per unit time [c L^2]
+  double overlap_area = 0.0;       // clipped area on the common surface; 0 for a rim link [L^2]
+};
+
+// What the last interface update found, for tests and benchmarks.
+struct InterfaceDiagnostics {
+  std::size_t pieces = 0;
+  std::size_t rim_links = 0;
+  std::size_t components = 0;          // connected components of the face-overlap graph
+  int max_solver_iterations = 0;       // conjugate-gradient iterations, largest of the solves
+  double consistency_defect = 0.0;     // largest |sum of demands| of a component (group), relative to the mean face area
+  double closure_defect = 0.0;         // largest |S_f - sum_p s_p| after the correction, relative to the mean face area
+  double largest_correction = 0.0;     // largest |s_p - g_p| / a_p
+};
+
+class SlidingMesh {
+ public:
+  // Takes the mesh (its interface patches hold both sides' faces, one zone per side) and the
+  // rotating zones. Every interface must have a rotating zone on at least one side; it gives
+  // the axis that the interface's surfaces are surfaces of revolution of.
+  SlidingMesh(Mesh mesh, std::vector<RotatingZone> zones);
+  ~SlidingMesh();
+  SlidingMesh(const SlidingMesh&) = delete;
+  SlidingMesh& operator=(const SlidingMesh&) = delete;
+
+  const Mesh& mesh() const { return mesh_; }
+  const std::vector<RotatingZone>& rotating_zones() const { return zones_; }
+  void set_angular_speed(std::size_t rotating_zone, double angular_speed);
+  double angle(std::size_t rotating_zone) const { return angle_[rotating_zone]; }  // [rad], signed
+
+  // Turns every rotating zone by its omega dt (or to the given angles, for tests): node
+  // positions, face centroids and area vectors, cell centroids. Volumes do not change.
+  void rotate(double dt);
+  void set_angles(std::span<const double> angles);
+
+  // Rotating zone of a cell, -1 if it does not rotate; rotation matrix of a rotating zone
+  // from the mesh as given.
+  int rotating_zone_of_cell(Index cell) const { return cell_rotating_zone_[cell]; }
+  const Eigen::Matrix3d& rotation(std::size_t rotating_zone) const { return rotation_[rotating_zone]; }
+  Vec3 zone_angular_velocity(std::size_t rotating_zone) const { return zones_[rotating_zone].angular_velocity(); }
+
+  // Grid speed x_dot.n of every face [c] for the whole domain's rigid motion (V + Omega x x_f)
+  // plus each rotating zone's own omega_i x (x_f - c_i); then the overlap pieces of every
+  // interface with their closure-corrected area vectors and grid fluxes.
+  void update_interfaces(const Vec3& velocity, const Vec3& angular_velocity, std::span<double> face_grid_speed);
+
+  const std::vector<OverlapPiece>& pieces() const { return pieces_; }
+  const InterfaceDiagnostics& diagnostics() const { return diagnostics_; }
+  // True for the boundary faces of interface patches.
+  bool is_interface_face(Index face) const;
+
+ private:
+  struct Surfaces;  // the interfaces' surfaces of revolution and the work arrays (.cpp)
+
+  void apply_rotation();
+
+  Mesh mesh_;
+  std::vector<RotatingZone> zones_;
+  std::vector<double> angle_;
+  std::vector<Eigen::Matrix3d> rotation_;
+  std::vector<int> cell_rotating_zone_;
+  std::vector<Index> zone_nodes_, zone_faces_, zone_cells_;  // of the rotating zones, CSR by rotating zone
+  std::vector<Index> zone_nodes_offset_, zone_faces_offset_, zone_cells_offset_;
+  std::vector<Vec3> initial_node_, initial_face_centroid_, initial_face_area_, initial_cell_centroid_;
+  std::unique_ptr<Surfaces> surfaces_;
+  std::vector<OverlapPiece> pieces_;
+  InterfaceDiagnostics diagnostics_;
+};
+
+}  // namespace cfd

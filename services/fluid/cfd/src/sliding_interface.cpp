@@ -1,0 +1,785 @@
+// The multi-axis sliding mesh; see cfd/sliding_interface.hpp for the method and its reasons.
+
+#include "cfd/sliding_interface.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+
+namespace cfd {
+
+// --- A multi-zone mesh --------------------------------------------------------------------
+
+MeshElements join_zone_elements(const std::vector<MeshElements>& zones) {
+  MeshElements joined;
+  std::map<std::string, Index> zone_index, patch_index;
+  for (const MeshElements& part : zones) {
+    const Index node_offset = joined.node_position.size() > 0 ? static_cast<Index>(joined.node_position.size()) : 0;
+    joined.node_position.insert(joined.node_position.end(), part.node_position.begin(), part.node_position.end());
+    std::vector<Index> zone_of(part.zone_names.size());
+    for (std::size_t z = 0; z < part.zone_names.size(); ++z) {
+      auto [it, added] = zone_index.try_emplace(part.zone_names[z], static_cast<Index>(joined.zone_names.size()));
+      if (added) joined.zone_names.push_back(part.zone_names[z]);
+      zone_of[z] = it->second;
+    }
+    std::vector<Index> patch_of(part.patches.size());
+    for (std::size_t p = 0; p < part.patches.size(); ++p) {
+      const PatchSpec& spec = part.patches[p];
+      auto [it, added] = patch_index.try_emplace(spec.name, static_cast<Index>(joined.patches.size()));
+      if (added) joined.patches.push_back(spec);
+      else if (joined.patches[static_cast<std::size_t>(it->second)].kind != spec.kind)
+        throw std::invalid_argument("join_zone_elements: patch '" + spec.name + "' has different kinds in two zones");
+      patch_of[p] = it->second;
+    }
+    std::vector<Index> nodes;
+    for (Index c = 0; c < part.cell_count(); ++c) {
+      nodes.assign(part.cell_node.begin() + part.cell_node_offset[c], part.cell_node.begin() + part.cell_node_offset[c + 1]);
+      for (Index& n : nodes) n += node_offset;
+      joined.add_cell(part.cell_type[c], nodes, zone_of[static_cast<std::size_t>(part.cell_zone[c])]);
+    }
+    for (Index b = 0; b < part.boundary_face_count(); ++b) {
+      nodes.assign(part.boundary_face_node.begin() + part.boundary_face_node_offset[b],
+                   part.boundary_face_node.begin() + part.boundary_face_node_offset[b + 1]);
+      for (Index& n : nodes) n += node_offset;
+      joined.add_boundary_face(nodes, patch_of[static_cast<std::size_t>(part.boundary_face_patch[b])]);
+    }
+  }
+  return joined;
+}
+
+namespace {
+
+using FaceKey = std::array<Index, 4>;  // sorted node indices, -1 padded
+
+FaceKey face_key(std::span<const Index> nodes) {
+  FaceKey key{-1, -1, -1, -1};
+  for (std::size_t i = 0; i < nodes.size() && i < key.size(); ++i) key[i] = nodes[i];
+  std::sort(key.begin(), key.end());  // the -1 padding sorts first, the same for every copy
+  return key;
+}
+
+struct FaceKeyHash {
+  std::size_t operator()(const FaceKey& key) const {
+    std::size_t h = 0;
+    for (const Index n : key) h = h * 1000003u ^ static_cast<std::size_t>(n + 1);
+    return h;
+  }
+};
+
+}  // namespace
+
+void separate_zones_at_interfaces(MeshElements& elements) {
+  const Index cells = elements.cell_count();
+  // Zones of each node; the first zone keeps the node, every other zone gets a copy.
+  std::vector<std::vector<Index>> node_zones(elements.node_position.size());
+  for (Index c = 0; c < cells; ++c)
+    for (Index k = elements.cell_node_offset[c]; k < elements.cell_node_offset[c + 1]; ++k) {
+      auto& zones = node_zones[static_cast<std::size_t>(elements.cell_node[k])];
+      if (std::find(zones.begin(), zones.end(), elements.cell_zone[c]) == zones.end())
+        zones.push_back(elements.cell_zone[c]);
+    }
+  std::map<std::pair<Index, Index>, Index> copy_of;  // (node, zone) -> node of that zone
+  const Index original_nodes = static_cast<Index>(elements.node_position.size());
+  for (Index n = 0; n < original_nodes; ++n) {
+    const auto& zones = node_zones[static_cast<std::size_t>(n)];
+    for (std::size_t z = 1; z < zones.size(); ++z)
+      copy_of[{n, zones[z]}] = elements.add_node(elements.node_position[static_cast<std::size_t>(n)]);
+  }
+  auto node_in_zone = [&](Index node, Index zone) {
+    const auto it = copy_of.find({node, zone});
+    return it == copy_of.end() ? node : it->second;
+  };
+  // The cells of every face of the original numbering, to find the sides of interface faces.
+  std::unordered_map<FaceKey, std::vector<Index>, FaceKeyHash> cells_of_face;
+  for (Index c = 0; c < cells; ++c) {
+    const Index* cell_nodes = elements.cell_node.data() + elements.cell_node_offset[c];
+    for (const LocalFace& local : local_faces(elements.cell_type[c])) {
+      std::array<Index, 4> nodes{};
+      for (int i = 0; i < local.node_count; ++i) nodes[static_cast<std::size_t>(i)] = cell_nodes[local.node[static_cast<std::size_t>(i)]];
+      cells_of_face[face_key(std::span<const Index>(nodes.data(), static_cast<std::size_t>(local.node_count)))].push_back(c);
+    }
+  }
+  // Boundary faces: renumbered into the zone of their cell; an interface face between two
+  // zones becomes one face per side.
+  MeshElements out_faces;
+  std::vector<Index> nodes;
+  const Index boundary_faces = elements.boundary_face_count();
+  std::vector<Index> new_offset{0}, new_node, new_patch;
+  for (Index b = 0; b < boundary_faces; ++b) {
+    const std::span<const Index> face_nodes(elements.boundary_face_node.data() + elements.boundary_face_node_offset[b],
+                                            static_cast<std::size_t>(elements.boundary_face_node_offset[b + 1] -
+                                                                     elements.boundary_face_node_offset[b]));
+    const auto found = cells_of_face.find(face_key(face_nodes));
+    if (found == cells_of_face.end()) throw std::invalid_argument("separate_zones_at_interfaces: a boundary face is no cell's face");
+    std::vector<Index> side_zones;
+    for (const Index c : found->second)
+      if (std::find(side_zones.begin(), side_zones.end(), elements.cell_zone[c]) == side_zones.end())
+        side_zones.push_back(elements.cell_zone[c]);
+    for (const Index zone : side_zones) {
+      for (const Index n : face_nodes) new_node.push_back(node_in_zone(n, zone));
+      new_offset.push_back(static_cast<Index>(new_node.size()));
+      new_patch.push_back(elements.boundary_face_patch[b]);
+    }
+  }
+  elements.boundary_face_node_offset = std::move(new_offset);
+  elements.boundary_face_node = std::move(new_node);
+  elements.boundary_face_patch = std::move(new_patch);
+  for (Index c = 0; c < cells; ++c)
+    for (Index k = elements.cell_node_offset[c]; k < elements.cell_node_offset[c + 1]; ++k)
+      elements.cell_node[k] = node_in_zone(elements.cell_node[k], elements.cell_zone[c]);
+}
+
+Mesh read_zone_files(const std::vector<std::string>& msh_paths, const PatchKinds& kinds) {
+  std::vector<MeshElements> parts;
+  parts.reserve(msh_paths.size());
+  for (const std::string& path : msh_paths) parts.push_back(read_gmsh_elements(path, kinds));
+  return build_mesh(join_zone_elements(parts));
+}
+
+Vec3 RotatingZone::angular_velocity() const {
+  const double sign = sense == RotationSense::counter_clockwise ? 1.0 : -1.0;
+  return sign * angular_speed * axis.normalized();
+}
+
+// --- Geometry on the common surface -------------------------------------------------------
+
+namespace {
+
+using Vec2 = Eigen::Vector2d;
+constexpr double two_pi = 2.0 * std::numbers::pi;
+
+// A convex polygon on the common surface, counter-clockwise. Faces have 3 or 4 nodes; a clip
+// of two of them has at most 8 corners.
+struct Polygon {
+  std::array<Vec2, 12> corner;
+  int count = 0;
+};
+
+double signed_area(const Polygon& p) {
+  double twice = 0.0;
+  for (int i = 0; i < p.count; ++i) {
+    const Vec2& a = p.corner[static_cast<std::size_t>(i)];
+    const Vec2& b = p.corner[static_cast<std::size_t>((i + 1) % p.count)];
+    twice += a.x() * b.y() - b.x() * a.y();
+  }
+  return 0.5 * twice;
+}
+
+Vec2 polygon_centroid(const Polygon& p, double area) {
+  Vec2 sum = Vec2::Zero();
+  for (int i = 0; i < p.count; ++i) {
+    const Vec2& a = p.corner[static_cast<std::size_t>(i)];
+    const Vec2& b = p.corner[static_cast<std::size_t>((i + 1) % p.count)];
+    sum += (a + b) * (a.x() * b.y() - b.x() * a.y());
+  }
+  return sum / (6.0 * area);
+}
+
+double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// Sutherland-Hodgman: the part of `subject` inside the convex counter-clockwise `clip`.
+Polygon clip_polygon(const Polygon& subject, const Polygon& clip) {
+  Polygon current = subject;
+  for (int e = 0; e < clip.count && current.count > 0; ++e) {
+    const Vec2& a = clip.corner[static_cast<std::size_t>(e)];
+    const Vec2 edge = clip.corner[static_cast<std::size_t>((e + 1) % clip.count)] - a;
+    Polygon next;
+    for (int i = 0; i < current.count; ++i) {
+      const Vec2& p = current.corner[static_cast<std::size_t>(i)];
+      const Vec2& q = current.corner[static_cast<std::size_t>((i + 1) % current.count)];
+      const double sp = cross2(edge, p - a), sq = cross2(edge, q - a);
+      if (sp >= 0.0) next.corner[static_cast<std::size_t>(next.count++)] = p;
+      if ((sp >= 0.0) != (sq >= 0.0) && next.count < static_cast<int>(next.corner.size()))
+        next.corner[static_cast<std::size_t>(next.count++)] = p + (q - p) * (sp / (sp - sq));
+      if (next.count >= static_cast<int>(next.corner.size()) - 1) break;
+    }
+    current = next;
+  }
+  return current;
+}
+
+struct Box2 {
+  Vec2 lo, hi;
+};
+
+Box2 bounds(const Polygon& p) {
+  Box2 box{p.corner[0], p.corner[0]};
+  for (int i = 1; i < p.count; ++i) {
+    box.lo = box.lo.cwiseMin(p.corner[static_cast<std::size_t>(i)]);
+    box.hi = box.hi.cwiseMax(p.corner[static_cast<std::size_t>(i)]);
+  }
+  return box;
+}
+
+// Uniform bins over the side-B polygons (the broad phase of the clipping).
+class Bins {
+ public:
+  Bins(const std::vector<Box2>& boxes) {
+    lo_ = Vec2::Constant(std::numeric_limits<double>::infinity());
+    Vec2 hi = -lo_;
+    for (const Box2& b : boxes) {
+      lo_ = lo_.cwiseMin(b.lo);
+      hi = hi.cwiseMax(b.hi);
+    }
+    const int per_side = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(boxes.size()))));
+    n_ = per_side;
+    size_ = ((hi - lo_) / per_side).cwiseMax(Vec2::Constant(1e-300));
+    items_.resize(static_cast<std::size_t>(n_ * n_));
+    for (std::size_t i = 0; i < boxes.size(); ++i) visit(boxes[i], [&](std::vector<Index>& bin) { bin.push_back(static_cast<Index>(i)); });
+  }
+  template <class Visit>
+  void visit(const Box2& box, Visit&& f) {
+    const int x0 = cell(box.lo.x(), 0), x1 = cell(box.hi.x(), 0);
+    const int y0 = cell(box.lo.y(), 1), y1 = cell(box.hi.y(), 1);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) f(items_[static_cast<std::size_t>(y * n_ + x)]);
+  }
+
+ private:
+  int cell(double value, int axis) const {
+    const int i = static_cast<int>(std::floor((value - lo_[axis]) / size_[axis]));
+    return std::clamp(i, 0, n_ - 1);
+  }
+  Vec2 lo_, size_;
+  int n_ = 1;
+  std::vector<std::vector<Index>> items_;
+};
+
+// Union-find over graph nodes.
+struct DisjointSets {
+  explicit DisjointSets(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  std::size_t find(std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  }
+  void unite(std::size_t a, std::size_t b) { parent[find(a)] = find(b); }
+  std::vector<std::size_t> parent;
+};
+
+using Demand = Eigen::Vector4d;  // area vector (3) and grid flux x_dot.S (1) of a face
+
+}  // namespace
+
+// A surface of revolution of one interface (a disc or the cylinder) with the faces of its two
+// sides, in the fixed frame of the rotating zone's axis.
+struct SurfaceOfRevolution {
+  bool cylinder = false;
+  Vec3 centre = Vec3::Zero(), axis = Vec3::UnitZ(), e1 = Vec3::UnitX(), e2 = Vec3::UnitY();
+  double radius = 0.0;  // cylinder [L]
+  double axial = 0.0;   // disc: position along the axis [L]
+  std::array<std::vector<Index>, 2> faces;  // side A (rotating), side B
+};
+
+struct SlidingMesh::Surfaces {
+  std::vector<SurfaceOfRevolution> list;
+  std::vector<char> interface_face;  // per face
+  std::vector<Index> face_zone;      // mesh zone of each face's owner
+  std::vector<int> zone_rotating;    // per mesh zone: rotating zone index, -1 if fixed
+};
+
+namespace {
+
+Index zone_of_cell(const Mesh& mesh, Index cell) {
+  for (std::size_t z = 0; z < mesh.zones.size(); ++z)
+    if (cell >= mesh.zones[z].first_cell && cell < mesh.zones[z].first_cell + mesh.zones[z].cell_count)
+      return static_cast<Index>(z);
+  throw std::logic_error("cell in no zone");
+}
+
+std::span<const Index> nodes_of_face(const Mesh& mesh, Index f) {
+  return {mesh.face_node.data() + mesh.face_node_offset[f],
+          static_cast<std::size_t>(mesh.face_node_offset[f + 1] - mesh.face_node_offset[f])};
+}
+
+// The face's corners on the common surface, counter-clockwise; for the cylinder (R theta,
+// axial) with theta unwrapped from the first corner, so a face never straddles the seam.
+Polygon surface_polygon(const Mesh& mesh, const SurfaceOfRevolution& s, Index f) {
+  Polygon p;
+  double first_theta = 0.0;
+  for (const Index n : nodes_of_face(mesh, f)) {
+    const Vec3 r = mesh.node_position[static_cast<std::size_t>(n)] - s.centre;
+    const double u = r.dot(s.e1), v = r.dot(s.e2);
+    Vec2 point(u, v);
+    if (s.cylinder) {
+      double theta = std::atan2(v, u);
+      if (p.count == 0) first_theta = theta;
+      else theta = first_theta + std::remainder(theta - first_theta, two_pi);
+      point = Vec2(s.radius * theta, r.dot(s.axis));
+    }
+    p.corner[static_cast<std::size_t>(p.count++)] = point;
+  }
+  if (signed_area(p) < 0.0) std::reverse(p.corner.begin(), p.corner.begin() + p.count);
+  return p;
+}
+
+Vec3 lift_to_surface(const SurfaceOfRevolution& s, const Vec2& point) {
+  if (!s.cylinder) return s.centre + point.x() * s.e1 + point.y() * s.e2 + s.axial * s.axis;
+  const double theta = point.x() / s.radius;
+  return s.centre + s.radius * (std::cos(theta) * s.e1 + std::sin(theta) * s.e2) + point.y() * s.axis;
+}
+
+}  // namespace
+
+// --- SlidingMesh ----------------------------------------------------------------------------
+
+SlidingMesh::~SlidingMesh() = default;
+
+SlidingMesh::SlidingMesh(Mesh mesh, std::vector<RotatingZone> zones)
+    : mesh_(std::move(mesh)), zones_(std::move(zones)), surfaces_(std::make_unique<Surfaces>()) {
+  const std::size_t rotating = zones_.size();
+  angle_.assign(rotating, 0.0);
+  rotation_.assign(rotating, Eigen::Matrix3d::Identity());
+  Surfaces& s = *surfaces_;
+  s.zone_rotating.assign(mesh_.zones.size(), -1);
+  for (std::size_t i = 0; i < rotating; ++i) {
+    RotatingZone& zone = zones_[i];
+    if (!(zone.axis.norm() > 0.0)) throw std::invalid_argument("rotating zone '" + zone.zone + "': zero axis");
+    zone.axis.normalize();
+    const auto found = std::find_if(mesh_.zones.begin(), mesh_.zones.end(), [&](const Zone& z) { return z.name == zone.zone; });
+    if (found == mesh_.zones.end()) throw std::invalid_argument("rotating zone '" + zone.zone + "': no such zone in the mesh");
+    s.zone_rotating[static_cast<std::size_t>(found - mesh_.zones.begin())] = static_cast<int>(i);
+  }
+  const Index cells = mesh_.cell_count(), faces = mesh_.face_count();
+  std::vector<Index> cell_zone(static_cast<std::size_t>(cells));
+  cell_rotating_zone_.assign(static_cast<std::size_t>(cells), -1);
+  for (Index c = 0; c < cells; ++c) {
+    cell_zone[c] = zone_of_cell(mesh_, c);
+    cell_rotating_zone_[c] = s.zone_rotating[static_cast<std::size_t>(cell_zone[c])];
+  }
+  s.face_zone.resize(static_cast<std::size_t>(faces));
+  for (Index f = 0; f < faces; ++f) {
+    s.face_zone[f] = cell_zone[mesh_.face_owner[f]];
+    if (f < mesh_.interior_face_count && cell_zone[mesh_.face_neighbour[f]] != s.face_zone[f])
+      throw std::invalid_argument("zones '" + mesh_.zones[s.face_zone[f]].name + "' and '" +
+                                  mesh_.zones[cell_zone[mesh_.face_neighbour[f]]].name +
+                                  "' share interior faces: separate them (separate_zones_at_interfaces)");
+  }
+
+  // Nodes, faces and cells of each rotating zone, and their geometry as given.
+  std::vector<std::vector<Index>> nodes_of(rotating), faces_of(rotating), cells_of(rotating);
+  std::vector<int> node_zone(mesh_.node_position.size(), -1);
+  for (Index c = 0; c < cells; ++c) {
+    const int z = cell_rotating_zone_[c];
+    if (z < 0) continue;
+    cells_of[static_cast<std::size_t>(z)].push_back(c);
+    for (Index k = mesh_.cell_node_offset[c]; k < mesh_.cell_node_offset[c + 1]; ++k) {
+      const Index n = mesh_.cell_node[k];
+      if (node_zone[n] == z) continue;
+      if (node_zone[n] >= 0) throw std::invalid_argument("a node is shared by two rotating zones");
+      node_zone[n] = z;
+      nodes_of[static_cast<std::size_t>(z)].push_back(n);
+    }
+  }
+  for (Index f = 0; f < faces; ++f)
+    if (const int z = cell_rotating_zone_[mesh_.face_owner[f]]; z >= 0) faces_of[static_cast<std::size_t>(z)].push_back(f);
+  auto flatten = [](const std::vector<std::vector<Index>>& lists, std::vector<Index>& items, std::vector<Index>& offset) {
+    offset.assign(1, 0);
+    for (const auto& list : lists) {
+      items.insert(items.end(), list.begin(), list.end());
+      offset.push_back(static_cast<Index>(items.size()));
+    }
+  };
+  flatten(nodes_of, zone_nodes_, zone_nodes_offset_);
+  flatten(faces_of, zone_faces_, zone_faces_offset_);
+  flatten(cells_of, zone_cells_, zone_cells_offset_);
+  initial_node_ = mesh_.node_position;
+  initial_face_centroid_ = mesh_.face_centroid;
+  initial_face_area_ = mesh_.face_area_vector;
+  initial_cell_centroid_ = mesh_.cell_centroid;
+
+  // The interfaces: sides by zone, surfaces of revolution by the nodes' axial positions.
+  s.interface_face.assign(static_cast<std::size_t>(faces), 0);
+  for (const Patch& patch : mesh_.patches) {
+    if (patch.kind != BoundaryKind::interface) continue;
+    std::vector<Index> side_zone;
+    for (Index f = patch.first_face; f < patch.first_face + patch.face_count; ++f) {
+      s.interface_face[f] = 1;
+      if (std::find(side_zone.begin(), side_zone.end(), s.face_zone[f]) == side_zone.end()) side_zone.push_back(s.face_zone[f]);
+    }
+    if (side_zone.size() != 2)
+      throw std::invalid_argument("interface patch '" + patch.name + "': its faces belong to " +
+                                  std::to_string(side_zone.size()) + " zones, 2 expected (one per side)");
+    int rotating_side = s.zone_rotating[side_zone[0]] >= 0 ? 0 : 1;
+    if (s.zone_rotating[side_zone[static_cast<std::size_t>(rotating_side)]] < 0)
+      throw std::invalid_argument("interface patch '" + patch.name + "': neither side is a rotating zone");
+    const RotatingZone& axis_zone = zones_[static_cast<std::size_t>(s.zone_rotating[side_zone[static_cast<std::size_t>(rotating_side)]])];
+    SurfaceOfRevolution frame;
+    frame.centre = axis_zone.axis_point;
+    frame.axis = axis_zone.axis;
+    frame.e1 = frame.axis.unitOrthogonal();
+    frame.e2 = frame.axis.cross(frame.e1);
+
+    // Disc faces: all nodes at one axial position (to a fraction of the face's size).
+    std::vector<SurfaceOfRevolution> discs;
+    SurfaceOfRevolution cylinder = frame;
+    cylinder.cylinder = true;
+    double radius_sum = 0.0;
+    int radius_count = 0;
+    for (Index f = patch.first_face; f < patch.first_face + patch.face_count; ++f) {
+      const int side = s.face_zone[f] == side_zone[static_cast<std::size_t>(rotating_side)] ? 0 : 1;
+      double low = std::numeric_limits<double>::infinity(), high = -low;
+      for (const Index n : nodes_of_face(mesh_, f)) {
+        const double t = (mesh_.node_position[n] - frame.centre).dot(frame.axis);
+        low = std::min(low, t);
+        high = std::max(high, t);
+      }
+      const double size = std::sqrt(mesh_.face_area_vector[f].norm());
+      if (high - low < 1e-6 * size) {
+        const double t = 0.5 * (low + high);
+        auto disc = std::find_if(discs.begin(), discs.end(), [&](const SurfaceOfRevolution& d) { return std::abs(d.axial - t) < 1e-4 * size; });
+        if (disc == discs.end()) {
+          discs.push_back(frame);
+          discs.back().axial = t;
+          disc = discs.end() - 1;
+        }
+        disc->faces[static_cast<std::size_t>(side)].push_back(f);
+      } else {
+        cylinder.faces[static_cast<std::size_t>(side)].push_back(f);
+        for (const Index n : nodes_of_face(mesh_, f)) {
+          const Vec3 r = mesh_.node_position[n] - frame.centre;
+          radius_sum += (r - r.dot(frame.axis) * frame.axis).norm();
+          ++radius_count;
+        }
+      }
+    }
+    if (radius_count > 0) {
+      cylinder.radius = radius_sum / radius_count;
+      discs.push_back(cylinder);
+    }
+    for (SurfaceOfRevolution& surface : discs) {
+      if (surface.faces[0].empty() || surface.faces[1].empty())
+        throw std::invalid_argument("interface patch '" + patch.name + "': a " + (surface.cylinder ? "cylinder" : "disc") +
+                                    " has faces on one side only");
+      s.list.push_back(std::move(surface));
+    }
+  }
+}
+
+bool SlidingMesh::is_interface_face(Index face) const { return surfaces_->interface_face[face] != 0; }
+
+void SlidingMesh::set_angular_speed(std::size_t rotating_zone, double angular_speed) {
+  zones_.at(rotating_zone).angular_speed = angular_speed;
+}
+
+void SlidingMesh::rotate(double dt) {
+  for (std::size_t i = 0; i < zones_.size(); ++i) {
+    const double sign = zones_[i].sense == RotationSense::counter_clockwise ? 1.0 : -1.0;
+    // Kept within (-pi, pi] so that long runs do not lose digits of the angle.
+    angle_[i] = std::remainder(angle_[i] + sign * zones_[i].angular_speed * dt, two_pi);
+  }
+  apply_rotation();
+}
+
+void SlidingMesh::set_angles(std::span<const double> angles) {
+  if (angles.size() != zones_.size()) throw std::invalid_argument("SlidingMesh::set_angles: one angle per rotating zone");
+  std::copy(angles.begin(), angles.end(), angle_.begin());
+  apply_rotation();
+}
+
+void SlidingMesh::apply_rotation() {
+  // From the geometry as given, by the total angle: no drift however many steps.
+  for (std::size_t i = 0; i < zones_.size(); ++i) {
+    const Eigen::Matrix3d r = Eigen::AngleAxisd(angle_[i], zones_[i].axis).toRotationMatrix();
+    rotation_[i] = r;
+    const Vec3& c = zones_[i].axis_point;
+    for (Index k = zone_nodes_offset_[i]; k < zone_nodes_offset_[i + 1]; ++k) {
+      const Index n = zone_nodes_[k];
+      mesh_.node_position[n] = c + r * (initial_node_[n] - c);
+    }
+    for (Index k = zone_faces_offset_[i]; k < zone_faces_offset_[i + 1]; ++k) {
+      const Index f = zone_faces_[k];
+      mesh_.face_centroid[f] = c + r * (initial_face_centroid_[f] - c);
+      mesh_.face_area_vector[f] = r * initial_face_area_[f];
+    }
+    for (Index k = zone_cells_offset_[i]; k < zone_cells_offset_[i + 1]; ++k) {
+      const Index cell = zone_cells_[k];
+      mesh_.cell_centroid[cell] = c + r * (initial_cell_centroid_[cell] - c);
+    }
+  }
+}
+
+namespace {
+
+// A piece before the closure correction (or a rim link, with zero overlap).
+struct RawPiece {
+  Index from, to;  // graph nodes: the side-A face, the side-B face
+  double weight;   // a_p, the overlap area on the common surface
+  Demand first_guess;
+  Vec3 centroid;
+};
+
+// Preconditioned conjugate gradients on the weighted graph Laplacian, one right-hand side.
+// The right-hand side must sum to zero on every connected component.
+int solve_laplacian(const std::vector<RawPiece>& edges, const std::vector<double>& diagonal,
+                    const std::vector<double>& rhs, std::vector<double>& x) {
+  const std::size_t n = rhs.size();
+  x.assign(n, 0.0);
+  std::vector<double> r = rhs, z(n), p(n), q(n);
+  auto apply = [&](const std::vector<double>& in, std::vector<double>& out) {
+    std::fill(out.begin(), out.end(), 0.0);
+    for (const RawPiece& e : edges) {
+      const double flow = e.weight * (in[static_cast<std::size_t>(e.from)] - in[static_cast<std::size_t>(e.to)]);
+      out[static_cast<std::size_t>(e.from)] += flow;
+      out[static_cast<std::size_t>(e.to)] -= flow;
+    }
+  };
+  double rhs_norm = 0.0;
+  for (const double v : rhs) rhs_norm = std::max(rhs_norm, std::abs(v));
+  if (rhs_norm == 0.0) return 0;
+  for (std::size_t i = 0; i < n; ++i) z[i] = diagonal[i] > 0.0 ? r[i] / diagonal[i] : 0.0;
+  p = z;
+  double rz = std::inner_product(r.begin(), r.end(), z.begin(), 0.0);
+  const int max_iterations = static_cast<int>(4 * n) + 100;
+  int iteration = 0;
+  for (; iteration < max_iterations; ++iteration) {
+    double largest = 0.0;
+    for (const double v : r) largest = std::max(largest, std::abs(v));
+    if (largest <= 1e-15 * rhs_norm) break;
+    apply(p, q);
+    const double pq = std::inner_product(p.begin(), p.end(), q.begin(), 0.0);
+    if (!(pq > 0.0)) break;
+    const double alpha = rz / pq;
+    for (std::size_t i = 0; i < n; ++i) {
+      x[i] += alpha * p[i];
+      r[i] -= alpha * q[i];
+      z[i] = diagonal[i] > 0.0 ? r[i] / diagonal[i] : 0.0;
+    }
+    const double rz_next = std::inner_product(r.begin(), r.end(), z.begin(), 0.0);
+    const double beta = rz_next / rz;
+    rz = rz_next;
+    for (std::size_t i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
+  }
+  return iteration;
+}
+
+// The pair of faces, one from each list and on different zones, whose centroids are nearly the
+// nearest (two alternating nearest-neighbour passes: linear cost, enough to find the rim).
+struct NearPair {
+  Index first = -1, second = -1;
+  double distance = std::numeric_limits<double>::infinity();
+};
+
+NearPair near_pair(const Mesh& mesh, const std::vector<Index>& face_of_node, const std::vector<Index>& zone_of_node,
+                   const std::vector<Index>& a, const std::vector<Index>& b) {
+  auto nearest = [&](Index from, const std::vector<Index>& candidates) {
+    NearPair best;
+    best.first = from;
+    const Vec3& x = mesh.face_centroid[face_of_node[static_cast<std::size_t>(from)]];
+    for (const Index c : candidates) {
+      if (zone_of_node[static_cast<std::size_t>(c)] == zone_of_node[static_cast<std::size_t>(from)]) continue;
+      const double d = (mesh.face_centroid[face_of_node[static_cast<std::size_t>(c)]] - x).norm();
+      if (d < best.distance) {
+        best.distance = d;
+        best.second = c;
+      }
+    }
+    return best;
+  };
+  NearPair pair = nearest(a.front(), b);
+  for (int pass = 0; pass < 2 && pair.second >= 0; ++pass) {
+    const NearPair back = nearest(pair.second, a);
+    if (back.second < 0) break;
+    pair = nearest(back.second, b);
+  }
+  return pair;
+}
+
+}  // namespace
+
+void SlidingMesh::update_interfaces(const Vec3& velocity, const Vec3& angular_velocity, std::span<double> face_grid_speed) {
+  const Index faces = mesh_.face_count();
+  if (face_grid_speed.size() != static_cast<std::size_t>(faces))
+    throw std::invalid_argument("SlidingMesh::update_interfaces: one grid speed per face expected");
+  const Surfaces& s = *surfaces_;
+  // Grid speeds: the domain's rigid motion plus the zone's own rotation.
+  for (Index f = 0; f < faces; ++f) {
+    const Vec3& x = mesh_.face_centroid[f];
+    Vec3 grid_velocity = velocity + angular_velocity.cross(x);
+    if (const int z = cell_rotating_zone_[mesh_.face_owner[f]]; z >= 0)
+      grid_velocity += zones_[static_cast<std::size_t>(z)].angular_velocity().cross(x - zones_[static_cast<std::size_t>(z)].axis_point);
+    face_grid_speed[f] = grid_velocity.dot(mesh_.face_area_vector[f].normalized());
+  }
+
+  // Graph nodes: the interface faces of every surface, side A then side B.
+  std::vector<Index> face_of_node, zone_of_node;
+  std::vector<Demand> demand;
+  std::vector<double> surface_area;  // of each node's polygon on the common surface
+  std::vector<RawPiece> edges;
+  double total_face_area = 0.0;
+  for (const SurfaceOfRevolution& surface : s.list) {
+    const Index base = static_cast<Index>(face_of_node.size());
+    std::array<std::vector<Polygon>, 2> polygons;
+    for (int side = 0; side < 2; ++side)
+      for (const Index f : surface.faces[static_cast<std::size_t>(side)]) {
+        face_of_node.push_back(f);
+        zone_of_node.push_back(s.face_zone[f]);
+        const Vec3& area = mesh_.face_area_vector[f];
+        demand.push_back(Demand(area.x(), area.y(), area.z(), face_grid_speed[f] * area.norm()));
+        total_face_area += area.norm();
+        polygons[static_cast<std::size_t>(side)].push_back(surface_polygon(mesh_, surface, f));
+        surface_area.push_back(signed_area(polygons[static_cast<std::size_t>(side)].back()));
+      }
+    const Index side_b_base = base + static_cast<Index>(surface.faces[0].size());
+    std::vector<Box2> boxes;
+    for (const Polygon& p : polygons[1]) boxes.push_back(bounds(p));
+    Bins bins(boxes);
+    std::vector<Index> seen(polygons[1].size(), -1);
+    const double period = two_pi * surface.radius;
+    const std::array<double, 3> shifts{0.0, -period, period};
+    for (std::size_t a = 0; a < polygons[0].size(); ++a) {
+      const Index node_a = base + static_cast<Index>(a);
+      const double area_a = surface_area[static_cast<std::size_t>(node_a)];
+      for (int k = 0; k < (surface.cylinder ? 3 : 1); ++k) {
+        Polygon shifted = polygons[0][a];
+        for (int i = 0; i < shifted.count; ++i) shifted.corner[static_cast<std::size_t>(i)].x() += shifts[static_cast<std::size_t>(k)];
+        const Box2 box = bounds(shifted);
+        const Index stamp = static_cast<Index>(a * 3 + static_cast<std::size_t>(k));
+        bins.visit(box, [&](const std::vector<Index>& bin) {
+          for (const Index b : bin) {
+            if (seen[static_cast<std::size_t>(b)] == stamp) continue;
+            seen[static_cast<std::size_t>(b)] = stamp;
+            const Box2& other = boxes[static_cast<std::size_t>(b)];
+            if (other.lo.x() > box.hi.x() || other.hi.x() < box.lo.x() || other.lo.y() > box.hi.y() || other.hi.y() < box.lo.y())
+              continue;
+            const Polygon overlap = clip_polygon(shifted, polygons[1][static_cast<std::size_t>(b)]);
+            if (overlap.count < 3) continue;
+            const double area = signed_area(overlap);
+            const Index node_b = side_b_base + b;
+            const double area_b = surface_area[static_cast<std::size_t>(node_b)];
+            if (!(area > 1e-12 * std::min(area_a, area_b))) continue;  // slivers of round-off
+            RawPiece piece;
+            piece.from = node_a;
+            piece.to = node_b;
+            piece.weight = area;
+            piece.first_guess = 0.5 * (area / area_a * demand[static_cast<std::size_t>(node_a)] -
+                                       area / area_b * demand[static_cast<std::size_t>(node_b)]);
+            piece.centroid = lift_to_surface(surface, polygon_centroid(overlap, area));
+            edges.push_back(piece);
+          }
+        });
+      }
+    }
+  }
+  const std::size_t nodes = face_of_node.size();
+  const std::size_t real_pieces = edges.size();
+  diagnostics_ = InterfaceDiagnostics{};
+  pieces_.clear();
+  if (nodes == 0) return;
+  const double mean_face_area = total_face_area / static_cast<double>(nodes);
+
+  // Components of the overlap graph, and groups of components that bound the same rotating
+  // zones; the components of a group are joined by rim links.
+  DisjointSets components(nodes);
+  for (const RawPiece& e : edges) components.unite(static_cast<std::size_t>(e.from), static_cast<std::size_t>(e.to));
+  std::map<std::size_t, std::vector<Index>> members;
+  for (std::size_t i = 0; i < nodes; ++i) members[components.find(i)].push_back(static_cast<Index>(i));
+  diagnostics_.components = members.size();
+  std::vector<std::size_t> roots;
+  for (const auto& [root, list] : members) roots.push_back(root);
+  DisjointSets groups(roots.size());
+  std::map<int, std::size_t> component_of_rotating_zone;
+  for (std::size_t c = 0; c < roots.size(); ++c)
+    for (const Index i : members[roots[c]]) {
+      const int z = s.zone_rotating[static_cast<std::size_t>(zone_of_node[static_cast<std::size_t>(i)])];
+      if (z < 0) continue;
+      const auto [it, added] = component_of_rotating_zone.try_emplace(z, c);
+      if (!added) groups.unite(c, it->second);
+    }
+  const double link_weight = real_pieces > 0 ? mean_face_area : 1.0;
+  std::map<std::size_t, std::vector<std::size_t>> group_members;
+  for (std::size_t c = 0; c < roots.size(); ++c) group_members[groups.find(c)].push_back(c);
+  for (const auto& [group, list] : group_members) {
+    for (std::size_t j = 1; j < list.size(); ++j) {
+      NearPair best;
+      for (std::size_t i = 0; i < j; ++i) {
+        const NearPair pair = near_pair(mesh_, face_of_node, zone_of_node, members[roots[list[j]]], members[roots[list[i]]]);
+        if (pair.distance < best.distance) best = pair;
+      }
+      if (best.second < 0) continue;
+      // Orient the link like the pieces: from the rotating side (or the lower zone) to the other.
+      Index from = best.first, to = best.second;
+      const auto rank = [&](Index node) {
+        const int z = s.zone_rotating[static_cast<std::size_t>(zone_of_node[static_cast<std::size_t>(node)])];
+        return z >= 0 ? z : std::numeric_limits<int>::max();
+      };
+      if (rank(to) < rank(from)) std::swap(from, to);
+      RawPiece link{from, to, link_weight, Demand::Zero(),
+                    0.5 * (mesh_.face_centroid[face_of_node[static_cast<std::size_t>(from)]] +
+                           mesh_.face_centroid[face_of_node[static_cast<std::size_t>(to)]])};
+      edges.push_back(link);
+      components.unite(static_cast<std::size_t>(from), static_cast<std::size_t>(to));
+    }
+  }
+  diagnostics_.rim_links = edges.size() - real_pieces;
+
+  // Right-hand sides r = S - B g, made consistent per (joined) component: the part that is
+  // not is the closure the interface cannot have (reported, then spread evenly).
+  std::vector<Demand> rhs = demand;
+  for (const RawPiece& e : edges) {
+    rhs[static_cast<std::size_t>(e.from)] -= e.first_guess;
+    rhs[static_cast<std::size_t>(e.to)] += e.first_guess;
+  }
+  std::map<std::size_t, std::pair<Demand, int>> component_sum;
+  for (std::size_t i = 0; i < nodes; ++i) {
+    auto& [sum, count] = component_sum.try_emplace(components.find(i), Demand::Zero(), 0).first->second;
+    sum += rhs[i];
+    ++count;
+  }
+  for (const auto& [root, entry] : component_sum)
+    diagnostics_.consistency_defect = std::max(diagnostics_.consistency_defect, entry.first.head<3>().norm() / mean_face_area);
+  for (std::size_t i = 0; i < nodes; ++i) {
+    const auto& [sum, count] = component_sum[components.find(i)];
+    rhs[i] -= sum / count;
+  }
+  std::vector<double> diagonal(nodes, 0.0);
+  for (const RawPiece& e : edges) {
+    diagonal[static_cast<std::size_t>(e.from)] += e.weight;
+    diagonal[static_cast<std::size_t>(e.to)] += e.weight;
+  }
+  std::array<std::vector<double>, 4> lambda;
+  for (int k = 0; k < 4; ++k) {
+    std::vector<double> b(nodes);
+    for (std::size_t i = 0; i < nodes; ++i) b[i] = rhs[i][k];
+    diagnostics_.max_solver_iterations =
+        std::max(diagnostics_.max_solver_iterations, solve_laplacian(edges, diagonal, b, lambda[static_cast<std::size_t>(k)]));
+  }
+
+  // The corrected pieces, and what closure is left.
+  std::vector<Demand> closure = demand;
+  pieces_.reserve(edges.size());
+  for (std::size_t p = 0; p < edges.size(); ++p) {
+    const RawPiece& e = edges[p];
+    Demand corrected = e.first_guess;
+    for (int k = 0; k < 4; ++k)
+      corrected[k] += e.weight * (lambda[static_cast<std::size_t>(k)][static_cast<std::size_t>(e.from)] -
+                                  lambda[static_cast<std::size_t>(k)][static_cast<std::size_t>(e.to)]);
+    closure[static_cast<std::size_t>(e.from)] -= corrected;
+    closure[static_cast<std::size_t>(e.to)] += corrected;
+    if (p < real_pieces)
+      diagnostics_.largest_correction =
+          std::max(diagnostics_.largest_correction, (corrected - e.first_guess).head<3>().norm() / e.weight);
+    OverlapPiece piece;
+    piece.face_a = face_of_node[static_cast<std::size_t>(e.from)];
+    piece.face_b = face_of_node[static_cast<std::size_t>(e.to)];
+    piece.cell_a = mesh_.face_owner[piece.face_a];
+    piece.cell_b = mesh_.face_owner[piece.face_b];
+    piece.area_vector = corrected.head<3>();
+    piece.grid_flux = corrected[3];
+    piece.centroid = e.centroid;
+    piece.overlap_area = p < real_pieces ? e.weight : 0.0;
+    pieces_.push_back(piece);
+  }
+  for (const Demand& c : closure) diagnostics_.closure_defect = std::max(diagnostics_.closure_defect, c.head<3>().norm() / mean_face_area);
+  diagnostics_.pieces = real_pieces;
+}
+
+}  // namespace cfd

@@ -1,0 +1,10 @@
+# The multi-axis sliding mesh (issue 4 item 4): uniform flow preserved with zones spinning at
+# different speeds and senses, conservation in a closed box, a smooth field across the
+# interfaces, and the overlap pieces tiling the interface faces.
+add_executable(cfd_sliding_tests sliding_mesh_test.cpp)
+target_link_libraries(cfd_sliding_tests PRIVATE fluid_cfd GTest::gtest_main)
+target_compile_definitions(cfd_sliding_tests PRIVATE CFD_SLIDING_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+flight_warnings(cfd_sliding_tests)
+# Gmsh keeps global state: one test process at a time meshes (each test is its own process).
+gtest_discover_tests(cfd_sliding_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 170 ENVIRONMENT OMP_NUM_THREADS=1)
