@@ -2,10 +2,12 @@
 // copies them (RawBytesType), so no generated Fast DDS type is needed at run time; the type
 // name on the wire is the IDL's ("flight::VehicleState"), as fastddsgen and idlc register it,
 // so both vendors match. QoS and transports come from the XML profiles in deploy/dds/.
+// With BusOptions::security_dir set, the participant gets the DDS Security built-in plugins.
 #include "../src/backends.hpp"
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -81,6 +83,33 @@ void load_profiles(const std::string& path) {
   loaded = path;
 }
 
+// DDS Security: the built-in plugins, configured by participant properties (file:// URIs).
+void add_security_properties(const BusOptions& options, dds::DomainParticipantQos& qos) {
+  const SecurityFiles files = security_files(options);
+  auto& properties = qos.properties().properties();
+  auto add = [&](const std::string& name, const std::string& value) {
+    properties.emplace_back(name, value);
+  };
+  const std::string auth = "dds.sec.auth.builtin.PKI-DH.";
+  const std::string access = "dds.sec.access.builtin.Access-Permissions.";
+  add("dds.sec.auth.plugin", "builtin.PKI-DH");
+  add(auth + "identity_ca", "file://" + files.identity_ca);
+  add(auth + "identity_certificate", "file://" + files.identity_certificate);
+  add(auth + "private_key", "file://" + files.private_key);
+  add("dds.sec.access.plugin", "builtin.Access-Permissions");
+  add(access + "permissions_ca", "file://" + files.permissions_ca);
+  add(access + "governance", "file://" + files.governance);
+  add(access + "permissions", "file://" + files.permissions);
+  add("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
+// What a refused entity most likely means with security on, for the error message.
+std::string security_hint(const BusOptions& options, const std::string& what) {
+  if (options.security_dir.empty()) return "";
+  return " (DDS Security is on with identity \"" + options.security_identity + "\" from " +
+         options.security_dir + ": do its permissions allow " + what + "?)";
+}
+
 class FastddsWriter final : public RawWriter {
  public:
   FastddsWriter(dds::Publisher* publisher, dds::DataWriter* writer, std::string topic)
@@ -144,14 +173,20 @@ class FastddsReader final : public RawReader {
 
 class FastddsParticipant final : public Participant {
  public:
-  explicit FastddsParticipant(const BusOptions& options) {
+  explicit FastddsParticipant(const BusOptions& options) : options_(options) {
     load_profiles(check_profiles_file(options));
     auto* factory = dds::DomainParticipantFactory::get_instance();
-    participant_ = factory->create_participant_with_profile(
-        static_cast<dds::DomainId_t>(options.domain_id), "flight_participant");
+    dds::DomainParticipantQos qos;
+    if (factory->get_participant_qos_from_profile("flight_participant", qos) !=
+        ReturnCode_t::RETCODE_OK)
+      throw BusError("Fast DDS: no participant profile flight_participant in the XML profiles");
+    if (!options.security_dir.empty()) add_security_properties(options, qos);
+    participant_ =
+        factory->create_participant(static_cast<dds::DomainId_t>(options.domain_id), qos);
     if (!participant_)
       throw BusError("Fast DDS: cannot create a participant on domain " +
-                     std::to_string(options.domain_id) + " with profile flight_participant");
+                     std::to_string(options.domain_id) + " with profile flight_participant" +
+                     security_hint(options, "it to join (certificate, key and signatures valid)"));
     publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
     subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
     if (!publisher_ || !subscriber_) throw BusError("Fast DDS: cannot create publisher/subscriber");
@@ -167,7 +202,8 @@ class FastddsParticipant final : public Participant {
                                                               profile_name(profile));
     if (!writer)
       throw BusError("Fast DDS: cannot create a writer on " + std::string(topic.topic_name) +
-                     " with profile " + profile_name(profile));
+                     " with profile " + profile_name(profile) +
+                     security_hint(options_, "publishing " + std::string(topic.topic_name)));
     return std::make_unique<FastddsWriter>(publisher_, writer, std::string(topic.topic_name));
   }
 
@@ -177,7 +213,8 @@ class FastddsParticipant final : public Participant {
                                                                profile_name(profile));
     if (!reader)
       throw BusError("Fast DDS: cannot create a reader on " + std::string(topic.topic_name) +
-                     " with profile " + profile_name(profile));
+                     " with profile " + profile_name(profile) +
+                     security_hint(options_, "subscribing to " + std::string(topic.topic_name)));
     return std::make_unique<FastddsReader>(subscriber_, reader);
   }
 
@@ -198,6 +235,7 @@ class FastddsParticipant final : public Participant {
     return topic;
   }
 
+  BusOptions options_;
   dds::DomainParticipant* participant_ = nullptr;
   dds::Publisher* publisher_ = nullptr;
   dds::Subscriber* subscriber_ = nullptr;

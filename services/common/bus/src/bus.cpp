@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
 
 namespace flight::bus {
 
@@ -37,7 +38,32 @@ BusOptions BusOptions::from_environment() {
   }
   options.fastdds_profiles = env_or("FLIGHT_FASTDDS_PROFILES", "");
   options.cyclone_config = env_or("FLIGHT_CYCLONE_CONFIG", "");
+  options.security_dir = env_or("FLIGHT_DDS_SECURITY_DIR", "");
+  options.security_identity = env_or("FLIGHT_DDS_SECURITY_IDENTITY", "");
   return options;
+}
+
+SecurityFiles security_files(const BusOptions& options) {
+  namespace fs = std::filesystem;
+  if (options.security_identity.empty())
+    throw BusError("DDS Security: the security folder " + options.security_dir +
+                   " is set but no identity (set FLIGHT_DDS_SECURITY_IDENTITY to a role)");
+  const fs::path dir = fs::absolute(options.security_dir);
+  const fs::path identity = dir / options.security_identity;
+  auto existing = [&](const fs::path& path) {
+    if (!fs::is_regular_file(path))
+      throw BusError("DDS Security file not found: " + path.string() + " (identity \"" +
+                     options.security_identity + "\"; make the folder with deploy/make_security.sh)");
+    return path.string();
+  };
+  SecurityFiles files;
+  files.identity_ca = existing(dir / "identity_ca.pem");
+  files.permissions_ca = existing(dir / "permissions_ca.pem");
+  files.governance = existing(dir / "governance.p7s");
+  files.identity_certificate = existing(identity / "cert.pem");
+  files.private_key = existing(identity / "key.pem");
+  files.permissions = existing(identity / "permissions.p7s");
+  return files;
 }
 
 std::unique_ptr<Participant> make_participant(const BusOptions& options) {

@@ -77,11 +77,31 @@ struct BusOptions {
   std::string fastdds_profiles;     // Fast DDS XML profiles file ("" = built-in default path)
   std::string cyclone_config;       // Cyclone XML config file ("" = built-in default path)
   std::string participant_name = "flight";
+  // DDS Security (the built-in PKI-DH, Access-Permissions and AES-GCM-GMAC plugins): the
+  // folder made by deploy/make_security.sh ("" = security off) and the identity (role) whose
+  // certificate, key and permissions in it this participant uses.
+  std::string security_dir;
+  std::string security_identity;
 
-  // Defaults from FLIGHT_DDS_VENDOR, FLIGHT_DDS_DOMAIN, FLIGHT_FASTDDS_PROFILES and
-  // FLIGHT_CYCLONE_CONFIG; command-line flags override them (add_bus_flags).
+  // Defaults from FLIGHT_DDS_VENDOR, FLIGHT_DDS_DOMAIN, FLIGHT_FASTDDS_PROFILES,
+  // FLIGHT_CYCLONE_CONFIG, FLIGHT_DDS_SECURITY_DIR and FLIGHT_DDS_SECURITY_IDENTITY;
+  // command-line flags override them (add_bus_flags).
   static BusOptions from_environment();
 };
+
+// The files of one secured participant, as absolute paths (all exist when returned).
+struct SecurityFiles {
+  std::string identity_ca;        // CA that signed every identity certificate
+  std::string permissions_ca;     // CA that signed the governance and permissions documents
+  std::string governance;         // signed governance (S/MIME)
+  std::string identity_certificate;
+  std::string private_key;
+  std::string permissions;        // this identity's signed permissions (S/MIME)
+};
+// The security files of options.security_identity in options.security_dir; throws BusError
+// naming the first missing file (or the missing identity). Only meaningful when
+// options.security_dir is not empty.
+SecurityFiles security_files(const BusOptions& options);
 
 std::unique_ptr<Participant> make_participant(const BusOptions& options);
 

@@ -1,0 +1,16 @@
+# DDS Security: a secured flight (deploy/flight.sh --secure) that intruders cannot disturb.
+# DDS domains 170-174.
+add_executable(security_intruder intruder.cpp)
+target_link_libraries(security_intruder PRIVATE flight_bus)
+flight_warnings(security_intruder)
+
+set(security_test ${CMAKE_CURRENT_SOURCE_DIR}/security_test.sh)
+foreach(case security_material_verifies_against_the_ca
+             missing_security_file_is_named
+             intruders_leave_the_secured_flight_identical_to_an_undisturbed_one
+             the_same_intruder_disturbs_an_unsecured_flight)
+  add_test(NAME Security.${case} COMMAND bash ${security_test} ${case})
+  set_tests_properties(Security.${case} PROPERTIES
+    ENVIRONMENT "FLIGHT_BUILD_DIR=${PROJECT_BINARY_DIR};FLIGHT_INTRUDER=$<TARGET_FILE:security_intruder>"
+    TIMEOUT 300)
+endforeach()
