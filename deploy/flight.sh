@@ -6,6 +6,7 @@
 #                    [--dds fastdds|cyclone] [--dds-fluid V] [--dds-dynamics V]
 #                    [--dds-autopilot V] [--dds-monitor V] [--domain ID|auto] [--no-setup] [--quiet]
 #                    [--autopilot-config FILE] [--external-autopilot] [--match-timeout S]
+#                    [--secure]
 #
 # --external-autopilot starts everything but the built-in autopilot and waits (up to
 # --match-timeout, default 300 s then) for any DDS participant that publishes RotorCommand:
@@ -15,6 +16,10 @@
 # FLIGHT_DDS_DOMAINS (default 10-99) that no other flight.sh on this machine holds (a lock file
 # per domain, held until every process of the flight has exited), so that concurrent flights
 # never see each other's messages. The domain used is written to OUT/dds_domain.
+#
+# --secure runs the flight with DDS Security (Fast DDS's built-in plugins: PKI-DH
+# authentication, permissions, AES-GCM-GMAC encryption), each service as its own identity from
+# FLIGHT_DDS_SECURITY_DIR, or from OUT/security, made there by deploy/make_security.sh if absent.
 #
 # Everything the flight writes goes to --out (default flights/<scenario>-<fidelity>):
 # history.csv, summary.json, flight.mcap (every message), report/ (figures and numbers from
@@ -36,6 +41,7 @@ step_timeout=""
 match_timeout=""
 autopilot_config=""
 external=0
+secure=0
 while (($#)); do
   case "$1" in
     --scenario) scenario="$2"; shift 2 ;;
@@ -54,7 +60,8 @@ while (($#)); do
     --external-autopilot) external=1; shift ;;
     --no-setup) setup=0; shift ;;
     --quiet) quiet=1; shift ;;
-    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    --secure) secure=1; shift ;;
+    -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d'; exit 0 ;;
     *) echo "flight.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -99,11 +106,31 @@ common=(--scenario "$scenario" --fidelity "$fidelity" --domain "$domain")
 [[ -n "$match_timeout" ]] && common+=(--match-timeout "$match_timeout")
 [[ -n "$autopilot_config" ]] && common+=(--autopilot-config "$autopilot_config")
 
+# DDS Security: one identity per role (README "DDS Security"); an unsecured flight never
+# inherits a security folder from the environment.
+security_dir=""
+if [[ $secure == 1 ]]; then
+  for v in "$vendor_all" "${vendor[@]}"; do
+    [[ "$v" == fastdds ]] || { echo "flight.sh: --secure works with Fast DDS only (README \"DDS Security\"), not with $v" >&2; exit 2; }
+  done
+  security_dir="${FLIGHT_DDS_SECURITY_DIR:-$out/security}"
+  [[ -f "$security_dir/identity_ca.pem" ]] || "$here/deploy/make_security.sh" "$security_dir"
+  security_dir="$(cd "$security_dir" && pwd)"
+fi
+unset FLIGHT_DDS_SECURITY_DIR FLIGHT_DDS_SECURITY_IDENTITY
+run_as() {  # role command... : runs the command as the role's DDS Security identity (--secure)
+  local role="$1"; shift
+  if [[ -n "$security_dir" ]]; then
+    FLIGHT_DDS_SECURITY_DIR="$security_dir" FLIGHT_DDS_SECURITY_IDENTITY="$role" exec "$@"
+  fi
+  exec "$@"
+}
+
 declare -A pid=()
 start() {  # role binary [args...]
   local role="$1" binary="$2"; shift 2
   local v="${vendor[$role]:-$vendor_all}"
-  "$build/$binary" --dds "$v" "${common[@]}" "$@" 2>"$out/$role.log" &
+  run_as "$role" "$build/$binary" --dds "$v" "${common[@]}" "$@" 2>"$out/$role.log" &
   pid[$role]=$!
 }
 stop_all() { for r in "${!pid[@]}"; do kill "${pid[$r]}" 2>/dev/null || true; done; }
@@ -123,11 +150,11 @@ else
 fi
 start fluid services/fluid/service/fluid --observers 2 --stats "$out/fluid_stats.json"
 # The monitor's progress line goes to the terminal (stderr); its summary to stdout.
-"$build/services/recorder/flight_monitor" --dds "${vendor[monitor]:-$vendor_all}" "${common[@]}" \
+run_as monitor "$build/services/recorder/flight_monitor" --dds "${vendor[monitor]:-$vendor_all}" "${common[@]}" \
     --out "$out" "${progress[@]}" "${monitor_flags[@]}" > "$out/summary.txt" &
 pid[monitor]=$!
 # The recorder (observer 2) writes every topic to flight.mcap; its one-line summary to recorder.txt.
-"$build/services/recorder/recorder" --dds "$vendor_all" "${common[@]}" --out "$out/flight.mcap" \
+run_as recorder "$build/services/recorder/recorder" --dds "$vendor_all" "${common[@]}" --out "$out/flight.mcap" \
     > "$out/recorder.txt" 2> "$out/recorder.log" &
 pid[recorder]=$!
 
