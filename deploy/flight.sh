@@ -17,9 +17,10 @@
 # per domain, held until every process of the flight has exited), so that concurrent flights
 # never see each other's messages. The domain used is written to OUT/dds_domain.
 #
-# --secure runs the flight with DDS Security (Fast DDS's built-in plugins: PKI-DH
-# authentication, permissions, AES-GCM-GMAC encryption), each service as its own identity from
+# --secure runs the flight with DDS Security (the built-in plugins: PKI-DH authentication,
+# permissions, AES-GCM-GMAC encryption), each service as its own identity from
 # FLIGHT_DDS_SECURITY_DIR, or from OUT/security, made there by deploy/make_security.sh if absent.
+# Every role must then use the same vendor (Fast DDS or Cyclone).
 #
 # Everything the flight writes goes to --out (default flights/<scenario>-<fidelity>):
 # history.csv, summary.json, flight.mcap (every message), report/ (figures and numbers from
@@ -110,8 +111,9 @@ common=(--scenario "$scenario" --fidelity "$fidelity" --domain "$domain")
 # inherits a security folder from the environment.
 security_dir=""
 if [[ $secure == 1 ]]; then
-  for v in "$vendor_all" "${vendor[@]}"; do
-    [[ "$v" == fastdds ]] || { echo "flight.sh: --secure works with Fast DDS only (README \"DDS Security\"), not with $v" >&2; exit 2; }
+  # Secured handshakes between Fast DDS 2.9 and Cyclone 0.10 fail (README "DDS Security").
+  for v in "${vendor[@]}"; do
+    [[ "$v" == "$vendor_all" ]] || { echo "flight.sh: --secure needs one DDS vendor for every role (secured handshakes between Fast DDS and Cyclone fail: README \"DDS Security\")" >&2; exit 2; }
   done
   security_dir="${FLIGHT_DDS_SECURITY_DIR:-$out/security}"
   [[ -f "$security_dir/identity_ca.pem" ]] || "$here/deploy/make_security.sh" "$security_dir"

@@ -8,7 +8,7 @@
 # OUT_DIR afterwards holds (file names are what services/common/bus expects):
 #   identity_ca.pem, permissions_ca.pem   the CA certificate (one CA signs identities and documents)
 #   ca_key.pem                            the CA's private key (keep it off flight hosts)
-#   governance.xml, governance.p7s        domain rule (domains 0-232) and its S/MIME signature
+#   governance.xml, governance.p7s        domain rule (domains 0-230) and its S/MIME signature
 #   ROLE/cert.pem, ROLE/key.pem           the role's identity (ECDSA P-256, signed by the CA)
 #   ROLE/permissions.xml, .p7s            what the role may publish and subscribe to, signed
 # The roles are dynamics, autopilot, fluid, monitor, recorder, replay and operator (the last
@@ -82,7 +82,8 @@ sign_document() {  # xml -> p7s (S/MIME, clear-signed, as the built-in access co
     -signer "$out/permissions_ca.pem" -inkey "$out/ca_key.pem"
 }
 
-domains_xml='<domains><id_range><min>0</min><max>232</max></id_range></domains>'
+# Cyclone's access control refuses ids above 230 in these documents (Fast DDS takes 232).
+domains_xml='<domains><id_range><min>0</min><max>230</max></id_range></domains>'
 
 make_governance() {
   cat > "$out/governance.xml" <<XML

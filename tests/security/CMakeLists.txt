@@ -8,6 +8,7 @@ set(security_test ${CMAKE_CURRENT_SOURCE_DIR}/security_test.sh)
 foreach(case security_material_verifies_against_the_ca
              missing_security_file_is_named
              intruders_leave_the_secured_flight_identical_to_an_undisturbed_one
+             cyclone_secured_flight_ignores_intruders_too
              the_same_intruder_disturbs_an_unsecured_flight)
   add_test(NAME Security.${case} COMMAND bash ${security_test} ${case})
   set_tests_properties(Security.${case} PROPERTIES

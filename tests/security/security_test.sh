@@ -24,11 +24,11 @@ make_identity_with_ca_of() {  # flight_security_dir out_dir role
   "$here/deploy/make_security.sh" "$2" "$3" 2>/dev/null
 }
 
-# Starts an intruder in the background: name, domain, then its environment (VAR=value ...).
+# Starts an intruder in the background: name, domain, vendor, then its environment (VAR=value ...).
 start_intruder() {
-  local name="$1" domain="$2"; shift 2
+  local name="$1" domain="$2" vendor="$3"; shift 3
   env -u FLIGHT_DDS_SECURITY_DIR -u FLIGHT_DDS_SECURITY_IDENTITY "$@" \
-    "$intruder" --domain "$domain" --duration 120 > "$work/$name.out" 2>&1 &
+    "$intruder" --dds "$vendor" --domain "$domain" --duration 120 > "$work/$name.out" 2>&1 &
   started+=($!)
   eval "${name}_pid=$!"
 }
@@ -40,6 +40,58 @@ stop_intruder() {  # name
 }
 written_by() { sed -n 's/^intruder: wrote \([0-9]*\) RotorCommand.*/\1/p' "$work/$1.out"; }
 matched_by() { sed -n 's/.*at most \([0-9]*\) readers matched.*/\1/p' "$work/$1.out"; }
+
+# A secured flight on VENDOR while three intruders publish RotorCommand on its domain: (a)
+# unauthenticated, (b) a valid identity whose permissions do not allow it, (c) a valid identity
+# with forged permissions. Its history must equal the same flight unsecured and undisturbed.
+secured_flight_ignores_intruders() {  # vendor domain plain_domain
+  local vendor="$1" domain="$2" plain_domain="$3"
+  "$here/deploy/make_security.sh" "$work/sec" 2>/dev/null
+  # (b) a valid identity of the flight's CA that may subscribe but not publish RotorCommand.
+  FLIGHT_SECURITY_PUBLISH="" FLIGHT_SECURITY_SUBSCRIBE="VehicleState" \
+    make_identity_with_ca_of "$work/sec" "$work/intruder_sec" intruder
+  # (c) the same CA's identity with forged permissions: "publish anything", signed (with the
+  # governance) by a CA of its own that it names as its permissions CA. Locally its writer is
+  # allowed; the flight's participants check its permissions against the project's CA.
+  make_identity_with_ca_of "$work/sec" "$work/intruder_sec" forger
+  FLIGHT_SECURITY_PUBLISH="RotorCommand" FLIGHT_SECURITY_SUBSCRIBE="VehicleState" \
+    "$here/deploy/make_security.sh" "$work/fake" forger 2>/dev/null
+  mkdir -p "$work/forged/forger"
+  cp "$work/sec/identity_ca.pem" "$work/forged/"
+  cp "$work/fake/permissions_ca.pem" "$work/fake/governance.p7s" "$work/forged/"
+  cp "$work/intruder_sec/forger/cert.pem" "$work/intruder_sec/forger/key.pem" "$work/forged/forger/"
+  cp "$work/fake/forger/permissions.p7s" "$work/forged/forger/"
+
+  start_intruder open "$domain" "$vendor"
+  start_intruder narrow "$domain" "$vendor" FLIGHT_DDS_SECURITY_DIR="$work/intruder_sec" FLIGHT_DDS_SECURITY_IDENTITY=intruder
+  start_intruder forged "$domain" "$vendor" FLIGHT_DDS_SECURITY_DIR="$work/forged" FLIGHT_DDS_SECURITY_IDENTITY=forger
+  sleep 0.5  # the intruders are on the domain before the flight starts and during all of it
+  FLIGHT_DDS_SECURITY_DIR="$work/sec" fly --secure --dds "$vendor" --domain "$domain" --end-time "$end_time" --out "$work/secured" \
+    || fail "the secured flight failed: $(cat "$work/secured"/*.log)"
+  for name in open narrow forged; do stop_intruder "$name"; done
+
+  fly --dds "$vendor" --domain "$plain_domain" --end-time "$end_time" --out "$work/plain" || fail "the unsecured flight failed"
+  cmp "$work/secured/history.csv" "$work/plain/history.csv" \
+    || fail "the secured flight with intruders differs from the undisturbed unsecured flight"
+  [[ $(wc -l < "$work/secured/history.csv") -eq $((end_time * 1000 + 2)) ]] || fail "history.csv has a row per step"
+
+  # The intruders really tried: the unauthenticated and the forged one wrote throughout the
+  # flight and no reader ever matched; the narrow one was refused its writer.
+  for name in open forged; do
+    n="$(written_by "$name")"
+    [[ -n "$n" ]] && ((n > 1000)) || fail "the $name intruder did not write during the flight"
+    [[ "$(matched_by "$name")" == 0 ]] || fail "a flight reader matched the $name intruder's writer"
+  done
+  grep -q "create_writer refused" "$work/narrow.out" || fail "the narrow intruder's writer was not refused"
+  python3 - "$work/secured/summary.json" "$work/plain/summary.json" <<'PY'
+import json, sys
+secured, plain = (json.load(open(p)) for p in sys.argv[1:3])
+steps = secured["steps"]
+print("wall time: secured %.2f s, unsecured %.2f s, %d steps: security costs %.0f us per step"
+      % (secured["wall_time_s"], plain["wall_time_s"], steps,
+         1e6 * (secured["wall_time_s"] - plain["wall_time_s"]) / steps))
+PY
+}
 
 case "$1" in
   security_material_verifies_against_the_ca)
@@ -95,60 +147,17 @@ case "$1" in
     ;;
 
   intruders_leave_the_secured_flight_identical_to_an_undisturbed_one)
-    "$here/deploy/make_security.sh" "$work/sec" 2>/dev/null
-    # (b) a valid identity of the flight's CA that may subscribe but not publish RotorCommand.
-    FLIGHT_SECURITY_PUBLISH="" FLIGHT_SECURITY_SUBSCRIBE="VehicleState" \
-      make_identity_with_ca_of "$work/sec" "$work/intruder_sec" intruder
-    # (c) the same CA's identity with forged permissions: "publish anything", signed (with the
-    # governance) by a CA of its own that it names as its permissions CA. Locally its writer is
-    # allowed; the flight's participants check its permissions against the project's CA.
-    make_identity_with_ca_of "$work/sec" "$work/intruder_sec" forger
-    FLIGHT_SECURITY_PUBLISH="RotorCommand" FLIGHT_SECURITY_SUBSCRIBE="VehicleState" \
-      "$here/deploy/make_security.sh" "$work/fake" forger 2>/dev/null
-    mkdir -p "$work/forged/forger"
-    cp "$work/sec/identity_ca.pem" "$work/forged/"
-    cp "$work/fake/permissions_ca.pem" "$work/fake/governance.p7s" "$work/forged/"
-    cp "$work/intruder_sec/forger/cert.pem" "$work/intruder_sec/forger/key.pem" "$work/forged/forger/"
-    cp "$work/fake/forger/permissions.p7s" "$work/forged/forger/"
-
-    domain=170
-    start_intruder open "$domain"
-    start_intruder narrow "$domain" FLIGHT_DDS_SECURITY_DIR="$work/intruder_sec" FLIGHT_DDS_SECURITY_IDENTITY=intruder
-    start_intruder forged "$domain" FLIGHT_DDS_SECURITY_DIR="$work/forged" FLIGHT_DDS_SECURITY_IDENTITY=forger
-    sleep 0.5  # the intruders are on the domain before the flight starts and during all of it
-    FLIGHT_DDS_SECURITY_DIR="$work/sec" fly --secure --domain "$domain" --end-time "$end_time" --out "$work/secured" \
-      || fail "the secured flight failed: $(cat "$work/secured"/*.log)"
-    for name in open narrow forged; do stop_intruder "$name"; done
-
-    fly --domain 171 --end-time "$end_time" --out "$work/plain" || fail "the unsecured flight failed"
-    cmp "$work/secured/history.csv" "$work/plain/history.csv" \
-      || fail "the secured flight with intruders differs from the undisturbed unsecured flight"
-    [[ $(wc -l < "$work/secured/history.csv") -eq $((end_time * 1000 + 2)) ]] || fail "history.csv has a row per step"
-
-    # The intruders really tried: the unauthenticated and the forged one wrote throughout the
-    # flight and no reader ever matched; the narrow one was refused its writer.
-    for name in open forged; do
-      n="$(written_by "$name")"
-      [[ -n "$n" ]] && ((n > 1000)) || fail "the $name intruder did not write during the flight"
-      [[ "$(matched_by "$name")" == 0 ]] || fail "a flight reader matched the $name intruder's writer"
-    done
-    grep -q "create_writer refused" "$work/narrow.out" || fail "the narrow intruder's writer was not refused"
-    python3 - "$work/secured/summary.json" "$work/plain/summary.json" <<'PY'
-import json, sys
-secured, plain = (json.load(open(p)) for p in sys.argv[1:3])
-steps = secured["steps"]
-print("wall time: secured %.2f s, unsecured %.2f s, %d steps: security costs %.0f us per step"
-      % (secured["wall_time_s"], plain["wall_time_s"], steps,
-         1e6 * (secured["wall_time_s"] - plain["wall_time_s"]) / steps))
-PY
+    secured_flight_ignores_intruders fastdds 170 171
     ;;
-
+  cyclone_secured_flight_ignores_intruders_too)
+    secured_flight_ignores_intruders cyclone 174 174
+    ;;
   the_same_intruder_disturbs_an_unsecured_flight)
     # The control of the case above: without security the unauthenticated intruder's commands
     # reach the fluid, which refuses them (rotor speed beyond the vehicle's limits) or flies on
     # them, so the flight fails or its history differs from the undisturbed one.
     domain=172
-    start_intruder open "$domain"
+    start_intruder open "$domain" fastdds
     sleep 0.5
     status=0
     fly --domain "$domain" --end-time "$end_time" --out "$work/disturbed" > "$work/flight.out" 2>&1 || status=$?

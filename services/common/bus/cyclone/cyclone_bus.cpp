@@ -226,19 +226,60 @@ std::string read_config(const BusOptions& options) {
   return text.str();
 }
 
-// One Cyclone domain per domain id and process, created with our XML on first use.
-void ensure_domain(const BusOptions& options) {
-  static std::mutex mutex;
-  static std::map<int, dds_entity_t> domains;
-  std::lock_guard lock(mutex);
-  if (domains.count(options.domain_id)) return;
+// One Cyclone domain per domain id and process, created with our XML on first use and
+// deleted with its last participant: a domain left to Cyclone's exit handler still runs its
+// threads while the process unloads the security plugins, which crashed secured services.
+struct DomainUse {
+  dds_entity_t domain = 0;  // < 0: created by someone else, not ours to delete
+  int participants = 0;
+};
+std::mutex domains_mutex;
+std::map<int, DomainUse> domains;
+
+void acquire_domain(const BusOptions& options) {
+  std::lock_guard lock(domains_mutex);
+  DomainUse& use = domains[options.domain_id];
+  if (use.participants++ > 0) return;
   const std::string config = read_config(options);
-  const dds_entity_t domain =
-      dds_create_domain(static_cast<dds_domainid_t>(options.domain_id), config.c_str());
-  if (domain < 0 && domain != DDS_RETCODE_PRECONDITION_NOT_MET)  // not met: it exists already
+  use.domain = dds_create_domain(static_cast<dds_domainid_t>(options.domain_id), config.c_str());
+  if (use.domain < 0 && use.domain != DDS_RETCODE_PRECONDITION_NOT_MET) {  // not met: exists
+    const dds_entity_t failed = use.domain;
+    domains.erase(options.domain_id);
     throw BusError("Cyclone DDS: cannot create domain " + std::to_string(options.domain_id) +
-                   ": " + dds_error(domain));
-  domains[options.domain_id] = domain;
+                   ": " + dds_error(failed));
+  }
+}
+
+void release_domain(int domain_id) {
+  std::lock_guard lock(domains_mutex);
+  auto it = domains.find(domain_id);
+  if (it == domains.end() || --it->second.participants > 0) return;
+  if (it->second.domain > 0) dds_delete(it->second.domain);
+  domains.erase(it);
+}
+
+// DDS Security: the built-in plugins (Debian's libddsc finds them in its libddsc0debian/
+// folder by these names), configured by participant properties (file: URIs).
+void add_security_properties(const BusOptions& options, dds_qos_t* qos) {
+  const SecurityFiles files = security_files(options);
+  const struct { const char* name; std::string value; } properties[] = {
+      {"dds.sec.auth.library.path", "dds_security_auth"},
+      {"dds.sec.auth.library.init", "init_authentication"},
+      {"dds.sec.auth.library.finalize", "finalize_authentication"},
+      {"dds.sec.crypto.library.path", "dds_security_crypto"},
+      {"dds.sec.crypto.library.init", "init_crypto"},
+      {"dds.sec.crypto.library.finalize", "finalize_crypto"},
+      {"dds.sec.access.library.path", "dds_security_ac"},
+      {"dds.sec.access.library.init", "init_access_control"},
+      {"dds.sec.access.library.finalize", "finalize_access_control"},
+      {"dds.sec.auth.identity_ca", "file:" + files.identity_ca},
+      {"dds.sec.auth.identity_certificate", "file:" + files.identity_certificate},
+      {"dds.sec.auth.private_key", "file:" + files.private_key},
+      {"dds.sec.access.permissions_ca", "file:" + files.permissions_ca},
+      {"dds.sec.access.governance", "file:" + files.governance},
+      {"dds.sec.access.permissions", "file:" + files.permissions},
+  };
+  for (const auto& property : properties) dds_qset_prop(qos, property.name, property.value.c_str());
 }
 
 class CycloneWriter final : public RawWriter {
@@ -312,15 +353,30 @@ class CycloneReader final : public RawReader {
 
 class CycloneParticipant final : public Participant {
  public:
-  explicit CycloneParticipant(const BusOptions& options) {
-    ensure_domain(options);
+  explicit CycloneParticipant(const BusOptions& options) : options_(options) {
+    acquire_domain(options);
+    dds_qos_t* qos = dds_create_qos();
+    try {
+      if (!options.security_dir.empty()) add_security_properties(options, qos);
+    } catch (...) {
+      dds_delete_qos(qos);
+      release_domain(options.domain_id);
+      throw;
+    }
     participant_ =
-        dds_create_participant(static_cast<dds_domainid_t>(options.domain_id), nullptr, nullptr);
-    if (participant_ < 0)
+        dds_create_participant(static_cast<dds_domainid_t>(options.domain_id), qos, nullptr);
+    dds_delete_qos(qos);
+    if (participant_ < 0) {
+      release_domain(options.domain_id);
       throw BusError("Cyclone DDS: cannot create a participant on domain " +
-                     std::to_string(options.domain_id) + ": " + dds_error(participant_));
+                     std::to_string(options.domain_id) + ": " + dds_error(participant_) +
+                     security_hint(options, "it to join (certificate, key and signatures valid)"));
+    }
   }
-  ~CycloneParticipant() override { dds_delete(participant_); }
+  ~CycloneParticipant() override {
+    dds_delete(participant_);
+    release_domain(options_.domain_id);
+  }
 
   std::unique_ptr<RawWriter> create_writer(const TopicDescription& topic,
                                            QosProfile profile) override {
@@ -346,7 +402,10 @@ class CycloneParticipant final : public Participant {
     dds_delete_qos(qos);
     if (endpoint < 0)
       throw BusError(std::string("Cyclone DDS: cannot create a ") + kind + " on " +
-                     std::string(topic.topic_name) + ": " + dds_error(endpoint));
+                     std::string(topic.topic_name) + ": " + dds_error(endpoint) +
+                     security_hint(options_, (std::string(kind) == "writer" ? "publishing "
+                                                                            : "subscribing to ") +
+                                                 std::string(topic.topic_name)));
     return endpoint;
   }
 
@@ -366,6 +425,7 @@ class CycloneParticipant final : public Participant {
     return topic;
   }
 
+  BusOptions options_;
   dds_entity_t participant_;
   std::map<std::string, dds_entity_t> topics_;
 };

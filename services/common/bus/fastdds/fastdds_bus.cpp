@@ -103,13 +103,6 @@ void add_security_properties(const BusOptions& options, dds::DomainParticipantQo
   add("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
 }
 
-// What a refused entity most likely means with security on, for the error message.
-std::string security_hint(const BusOptions& options, const std::string& what) {
-  if (options.security_dir.empty()) return "";
-  return " (DDS Security is on with identity \"" + options.security_identity + "\" from " +
-         options.security_dir + ": do its permissions allow " + what + "?)";
-}
-
 class FastddsWriter final : public RawWriter {
  public:
   FastddsWriter(dds::Publisher* publisher, dds::DataWriter* writer, std::string topic)

@@ -66,6 +66,12 @@ SecurityFiles security_files(const BusOptions& options) {
   return files;
 }
 
+std::string security_hint(const BusOptions& options, const std::string& what) {
+  if (options.security_dir.empty()) return "";
+  return " (DDS Security is on with identity \"" + options.security_identity + "\" from " +
+         options.security_dir + ": do its permissions allow " + what + "?)";
+}
+
 std::unique_ptr<Participant> make_participant(const BusOptions& options) {
   if (options.domain_id < 0 || options.domain_id > 232)
     throw BusError("DDS domain id must be in [0, 232], found " + std::to_string(options.domain_id));
