@@ -14,6 +14,7 @@ packages=(
   libfastrtps-dev fastddsgen cyclonedds-dev cyclonedds-tools
   libgmsh-dev gmsh libzstd-dev zlib1g-dev
   python3-vtk9 python3-matplotlib
+  openssl
 )
 missing=()
 for p in "${packages[@]}"; do
