@@ -68,7 +68,7 @@ TEST(SlidingMesh, FluidAtRestStaysAtRestWithZonesSpinningAtDifferentSpeedsAndSen
   EXPECT_GT(std::abs(sliding.angle(1)), 1.0);  // the zones really turned, by a non-conforming angle
   const InterfaceDiagnostics& d = sliding.diagnostics();
   std::cout << "cells " << sliding.mesh().cell_count() << ", pieces " << d.pieces << ", rim links " << d.rim_links
-            << ", components " << d.components << ", CG iterations " << d.max_solver_iterations << ", consistency defect "
+            << ", components " << d.components << ", consistency defect "
             << d.consistency_defect << ", closure defect " << d.closure_defect << ", largest correction "
             << d.largest_correction << ", max deviation " << max_deviation(solver, sliding.mesh(), fluid_at_rest()) << "\n";
   EXPECT_LT(max_deviation(solver, sliding.mesh(), fluid_at_rest()), 1e-12);

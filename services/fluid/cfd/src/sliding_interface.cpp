@@ -3,6 +3,8 @@
 #include "cfd/sliding_interface.hpp"
 
 #include <Eigen/Geometry>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
 
 #include <algorithm>
 #include <array>
@@ -327,6 +329,57 @@ Vec3 lift_to_surface(const SurfaceOfRevolution& s, const Vec2& point) {
   return s.centre + s.radius * (std::cos(theta) * s.e1 + std::sin(theta) * s.e2) + point.y() * s.axis;
 }
 
+
+// The interfaces of a mesh: each interface patch whose faces lie in two zones is one; two
+// patches whose faces lie in one zone each are one interface when each one's name ends with
+// "_" and the other's zone name (flight_mesh names the common disc of a coaxial pair
+// interface_rotor_i_rotor_j in rotor_i's file and interface_rotor_j_rotor_i in rotor_j's).
+struct Interface {
+  std::string name;
+  std::vector<Index> zones;  // the two sides' zones
+  std::vector<Index> faces;
+};
+
+bool ends_with(const std::string& text, const std::string& end) {
+  return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
+}
+
+std::vector<Interface> pair_interface_patches(const Mesh& mesh, const std::vector<Index>& face_zone) {
+  std::vector<Interface> complete, one_sided;
+  for (const Patch& patch : mesh.patches) {
+    if (patch.kind != BoundaryKind::interface || patch.face_count == 0) continue;
+    Interface interface{patch.name, {}, {}};
+    for (Index f = patch.first_face; f < patch.first_face + patch.face_count; ++f) {
+      interface.faces.push_back(f);
+      const Index zone = face_zone[static_cast<std::size_t>(f)];
+      if (std::find(interface.zones.begin(), interface.zones.end(), zone) == interface.zones.end()) interface.zones.push_back(zone);
+    }
+    if (interface.zones.size() > 2)
+      throw std::invalid_argument("interface patch '" + patch.name + "': its faces belong to " +
+                                  std::to_string(interface.zones.size()) + " zones, at most 2 expected (one per side)");
+    (interface.zones.size() == 2 ? complete : one_sided).push_back(std::move(interface));
+  }
+  std::vector<char> paired(one_sided.size(), 0);
+  for (std::size_t i = 0; i < one_sided.size(); ++i) {
+    if (paired[i]) continue;
+    for (std::size_t j = i + 1; j < one_sided.size() && !paired[i]; ++j) {
+      if (paired[j] || one_sided[j].zones[0] == one_sided[i].zones[0]) continue;
+      const std::string& zone_i = mesh.zones[static_cast<std::size_t>(one_sided[i].zones[0])].name;
+      const std::string& zone_j = mesh.zones[static_cast<std::size_t>(one_sided[j].zones[0])].name;
+      if (!ends_with(one_sided[i].name, "_" + zone_j) || !ends_with(one_sided[j].name, "_" + zone_i)) continue;
+      Interface joined{one_sided[i].name + " + " + one_sided[j].name, {one_sided[i].zones[0], one_sided[j].zones[0]},
+                       one_sided[i].faces};
+      joined.faces.insert(joined.faces.end(), one_sided[j].faces.begin(), one_sided[j].faces.end());
+      complete.push_back(std::move(joined));
+      paired[i] = paired[j] = 1;
+    }
+    if (!paired[i])
+      throw std::invalid_argument("interface patch '" + one_sided[i].name +
+                                  "': all its faces are in one zone and no other interface patch is its other side");
+  }
+  return complete;
+}
+
 }  // namespace
 
 // --- SlidingMesh ----------------------------------------------------------------------------
@@ -398,19 +451,12 @@ SlidingMesh::SlidingMesh(Mesh mesh, std::vector<RotatingZone> zones)
 
   // The interfaces: sides by zone, surfaces of revolution by the nodes' axial positions.
   s.interface_face.assign(static_cast<std::size_t>(faces), 0);
-  for (const Patch& patch : mesh_.patches) {
-    if (patch.kind != BoundaryKind::interface) continue;
-    std::vector<Index> side_zone;
-    for (Index f = patch.first_face; f < patch.first_face + patch.face_count; ++f) {
-      s.interface_face[f] = 1;
-      if (std::find(side_zone.begin(), side_zone.end(), s.face_zone[f]) == side_zone.end()) side_zone.push_back(s.face_zone[f]);
-    }
-    if (side_zone.size() != 2)
-      throw std::invalid_argument("interface patch '" + patch.name + "': its faces belong to " +
-                                  std::to_string(side_zone.size()) + " zones, 2 expected (one per side)");
+  for (const Interface& interface : pair_interface_patches(mesh_, s.face_zone)) {
+    const std::string& name = interface.name;
+    const std::vector<Index>& side_zone = interface.zones;
     int rotating_side = s.zone_rotating[side_zone[0]] >= 0 ? 0 : 1;
     if (s.zone_rotating[side_zone[static_cast<std::size_t>(rotating_side)]] < 0)
-      throw std::invalid_argument("interface patch '" + patch.name + "': neither side is a rotating zone");
+      throw std::invalid_argument("interface '" + name + "': neither side is a rotating zone");
     const RotatingZone& axis_zone = zones_[static_cast<std::size_t>(s.zone_rotating[side_zone[static_cast<std::size_t>(rotating_side)]])];
     SurfaceOfRevolution frame;
     frame.centre = axis_zone.axis_point;
@@ -424,7 +470,8 @@ SlidingMesh::SlidingMesh(Mesh mesh, std::vector<RotatingZone> zones)
     cylinder.cylinder = true;
     double radius_sum = 0.0;
     int radius_count = 0;
-    for (Index f = patch.first_face; f < patch.first_face + patch.face_count; ++f) {
+    for (const Index f : interface.faces) {
+      s.interface_face[f] = 1;
       const int side = s.face_zone[f] == side_zone[static_cast<std::size_t>(rotating_side)] ? 0 : 1;
       double low = std::numeric_limits<double>::infinity(), high = -low;
       for (const Index n : nodes_of_face(mesh_, f)) {
@@ -457,7 +504,7 @@ SlidingMesh::SlidingMesh(Mesh mesh, std::vector<RotatingZone> zones)
     }
     for (SurfaceOfRevolution& surface : discs) {
       if (surface.faces[0].empty() || surface.faces[1].empty())
-        throw std::invalid_argument("interface patch '" + patch.name + "': a " + (surface.cylinder ? "cylinder" : "disc") +
+        throw std::invalid_argument("interface '" + name + "': a " + (surface.cylinder ? "cylinder" : "disc") +
                                     " has faces on one side only");
       s.list.push_back(std::move(surface));
     }
@@ -517,48 +564,44 @@ struct RawPiece {
   Vec3 centroid;
 };
 
-// Preconditioned conjugate gradients on the weighted graph Laplacian, one right-hand side.
-// The right-hand side must sum to zero on every connected component.
-int solve_laplacian(const std::vector<RawPiece>& edges, const std::vector<double>& diagonal,
-                    const std::vector<double>& rhs, std::vector<double>& x) {
-  const std::size_t n = rhs.size();
-  x.assign(n, 0.0);
-  std::vector<double> r = rhs, z(n), p(n), q(n);
-  auto apply = [&](const std::vector<double>& in, std::vector<double>& out) {
-    std::fill(out.begin(), out.end(), 0.0);
-    for (const RawPiece& e : edges) {
-      const double flow = e.weight * (in[static_cast<std::size_t>(e.from)] - in[static_cast<std::size_t>(e.to)]);
-      out[static_cast<std::size_t>(e.from)] += flow;
-      out[static_cast<std::size_t>(e.to)] -= flow;
+// The weighted graph Laplacian B W B^T solved for several right-hand sides (each summing to
+// zero on every connected component). The matrix is singular by the constants of each
+// component, so one node per component is held at lambda = 0 (any solution will do: only
+// differences of lambda enter the pieces). A sparse LDL^T factorisation (AMD ordering) serves
+// all right-hand sides at once, and one step of iterative refinement takes the residual to
+// round-off. Conjugate gradients were tried first: on the coarse vehicle mesh a component has
+// about 2,000 faces and Jacobi-CG needed about 1,800 iterations per right-hand side to reach
+// round-off, some 1.4 s per step for the eight rotors; the factorisation of these
+// planar-graph matrices costs a few milliseconds.
+void solve_laplacian(const std::vector<RawPiece>& edges, const std::vector<char>& grounded,
+                     std::array<std::vector<double>, 4>& rhs_to_solution) {
+  const Eigen::Index n = static_cast<Eigen::Index>(grounded.size());
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(edges.size() * 4 + grounded.size());
+  for (const RawPiece& e : edges) {
+    const Eigen::Index u = e.from, v = e.to;
+    const bool free_u = !grounded[static_cast<std::size_t>(u)], free_v = !grounded[static_cast<std::size_t>(v)];
+    if (free_u) entries.emplace_back(u, u, e.weight);
+    if (free_v) entries.emplace_back(v, v, e.weight);
+    if (free_u && free_v) {
+      entries.emplace_back(u, v, -e.weight);
+      entries.emplace_back(v, u, -e.weight);
     }
-  };
-  double rhs_norm = 0.0;
-  for (const double v : rhs) rhs_norm = std::max(rhs_norm, std::abs(v));
-  if (rhs_norm == 0.0) return 0;
-  for (std::size_t i = 0; i < n; ++i) z[i] = diagonal[i] > 0.0 ? r[i] / diagonal[i] : 0.0;
-  p = z;
-  double rz = std::inner_product(r.begin(), r.end(), z.begin(), 0.0);
-  const int max_iterations = static_cast<int>(4 * n) + 100;
-  int iteration = 0;
-  for (; iteration < max_iterations; ++iteration) {
-    double largest = 0.0;
-    for (const double v : r) largest = std::max(largest, std::abs(v));
-    if (largest <= 1e-15 * rhs_norm) break;
-    apply(p, q);
-    const double pq = std::inner_product(p.begin(), p.end(), q.begin(), 0.0);
-    if (!(pq > 0.0)) break;
-    const double alpha = rz / pq;
-    for (std::size_t i = 0; i < n; ++i) {
-      x[i] += alpha * p[i];
-      r[i] -= alpha * q[i];
-      z[i] = diagonal[i] > 0.0 ? r[i] / diagonal[i] : 0.0;
-    }
-    const double rz_next = std::inner_product(r.begin(), r.end(), z.begin(), 0.0);
-    const double beta = rz_next / rz;
-    rz = rz_next;
-    for (std::size_t i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
   }
-  return iteration;
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (grounded[static_cast<std::size_t>(i)]) entries.emplace_back(i, i, 1.0);
+  Eigen::SparseMatrix<double> laplacian(n, n);
+  laplacian.setFromTriplets(entries.begin(), entries.end());
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factor(laplacian);
+  if (factor.info() != Eigen::Success) throw std::runtime_error("sliding interfaces: the overlap graph's Laplacian did not factorise");
+  for (std::vector<double>& values : rhs_to_solution) {
+    Eigen::VectorXd b = Eigen::Map<const Eigen::VectorXd>(values.data(), n);
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (grounded[static_cast<std::size_t>(i)]) b[i] = 0.0;
+    Eigen::VectorXd x = factor.solve(b);
+    x += factor.solve(b - laplacian * x);
+    std::copy(x.data(), x.data() + n, values.begin());
+  }
 }
 
 // The pair of faces, one from each list and on different zones, whose centroids are nearly the
@@ -740,18 +783,14 @@ void SlidingMesh::update_interfaces(const Vec3& velocity, const Vec3& angular_ve
     const auto& [sum, count] = component_sum[components.find(i)];
     rhs[i] -= sum / count;
   }
-  std::vector<double> diagonal(nodes, 0.0);
-  for (const RawPiece& e : edges) {
-    diagonal[static_cast<std::size_t>(e.from)] += e.weight;
-    diagonal[static_cast<std::size_t>(e.to)] += e.weight;
-  }
+  std::vector<char> grounded(nodes, 0);
+  for (const auto& [root, entry] : component_sum) grounded[root] = 1;
   std::array<std::vector<double>, 4> lambda;
   for (int k = 0; k < 4; ++k) {
-    std::vector<double> b(nodes);
-    for (std::size_t i = 0; i < nodes; ++i) b[i] = rhs[i][k];
-    diagnostics_.max_solver_iterations =
-        std::max(diagnostics_.max_solver_iterations, solve_laplacian(edges, diagonal, b, lambda[static_cast<std::size_t>(k)]));
+    lambda[static_cast<std::size_t>(k)].resize(nodes);
+    for (std::size_t i = 0; i < nodes; ++i) lambda[static_cast<std::size_t>(k)][i] = rhs[i][k];
   }
+  solve_laplacian(edges, grounded, lambda);
 
   // The corrected pieces, and what closure is left.
   std::vector<Demand> closure = demand;

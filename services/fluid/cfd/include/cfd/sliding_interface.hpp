@@ -37,8 +37,9 @@
 // and take the smallest correction, in the norm sum_p |s_p - g_p|^2 / a_p, that makes every
 // face close: with the incidence B (+1 at the A face, -1 at the B face of each piece) the
 // constraint is B s = S, and the minimiser is s_p = g_p + a_p (lambda_f - lambda_h) with the
-// graph Laplacian solve B W B^T lambda = S - B g (W = diag a_p), one right-hand side per
-// component, by conjugate gradients. The system is singular (constants per connected
+// graph Laplacian solve B W B^T lambda = S - B g (W = diag a_p), by a sparse LDL^T
+// factorisation that serves the four right-hand sides (the three area components and the grid
+// flux, below) at once. The system is singular (constants per connected
 // component) and consistent when each component's demands sum to zero, which holds when its
 // faces make closed surfaces on both sides: all the interfaces around a rotor zone together.
 // A disc and the cylinder of one interface only touch at the rim, so the components of one
@@ -121,7 +122,6 @@ struct InterfaceDiagnostics {
   std::size_t pieces = 0;
   std::size_t rim_links = 0;
   std::size_t components = 0;          // connected components of the face-overlap graph
-  int max_solver_iterations = 0;       // conjugate-gradient iterations, largest of the solves
   double consistency_defect = 0.0;     // largest |sum of demands| of a component (group), relative to the mean face area
   double closure_defect = 0.0;         // largest |S_f - sum_p s_p| after the correction, relative to the mean face area
   double largest_correction = 0.0;     // largest |s_p - g_p| / a_p
