@@ -160,7 +160,7 @@ case "$1" in
     start_intruder open "$domain" fastdds
     sleep 0.5
     status=0
-    fly --domain "$domain" --end-time "$end_time" --out "$work/disturbed" > "$work/flight.out" 2>&1 || status=$?
+    fly --domain "$domain" --end-time "$end_time" --step-timeout 5 --out "$work/disturbed" > "$work/flight.out" 2>&1 || status=$?
     stop_intruder open
     fly --domain 173 --end-time "$end_time" --out "$work/plain" || fail "the undisturbed flight failed"
     if ((status == 0)) && cmp -s "$work/disturbed/history.csv" "$work/plain/history.csv"; then
