@@ -6,6 +6,7 @@ flight_warnings(security_intruder)
 
 set(security_test ${CMAKE_CURRENT_SOURCE_DIR}/security_test.sh)
 foreach(case security_material_verifies_against_the_ca
+             each_identity_may_publish_and_subscribe_only_as_the_issue_says
              missing_security_file_is_named
              intruders_leave_the_secured_flight_identical_to_an_undisturbed_one
              cyclone_secured_flight_ignores_intruders_too

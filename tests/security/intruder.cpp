@@ -1,14 +1,18 @@
 // An intruder for the DDS Security test: joins a flight's domain on the project's bus and
 // publishes RotorCommand messages with absurd rotor speeds, one per millisecond, until it is
 // stopped (SIGTERM/SIGINT) or --duration passes. Whether it is secured, and as whom, comes
-// from FLIGHT_DDS_SECURITY_DIR and FLIGHT_DDS_SECURITY_IDENTITY (bus::BusOptions).
+// from FLIGHT_DDS_SECURITY_DIR and FLIGHT_DDS_SECURITY_IDENTITY (bus::BusOptions). With
+// --probe it only tries to create a writer and a reader on every topic of the IDL, which is
+// how the test checks each identity's permissions.
 //
-// Prints one line that the test reads, on stdout:
+// Prints what the test reads, on stdout:
 //   intruder: wrote N RotorCommand messages, at most M readers matched
 //   intruder: create_writer refused: <why>
-// Exit 0 in both cases; 1 when it could not even create its participant.
+//   intruder: probe <topic> publish|subscribe allowed|refused      (--probe: one per topic and kind)
+// Exit 0 in these cases; 1 when it could not even create its participant.
 #include "bus/bus.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -25,12 +29,20 @@ struct Flags {
   int domain_id = 0;
   double duration_s = 60.0;          // [s] longest run
   double rotor_speed = 1.0e5;        // [rad/s] absurd: the vehicle's limit is a few hundred
+  bool probe = false;                // only try a writer and a reader on every topic
 };
 
 Flags parse(int argc, char** argv) {
   Flags flags;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string name = argv[i], value = argv[i + 1];
+  for (int i = 1; i < argc; i += 2) {
+    const std::string name = argv[i];
+    if (name == "--probe") {
+      flags.probe = true;
+      --i;
+      continue;
+    }
+    if (i + 1 >= argc) throw std::invalid_argument("no value after " + name);
+    const std::string value = argv[i + 1];
     if (name == "--dds") flags.vendor = value;
     else if (name == "--domain") flags.domain_id = std::stoi(value);
     else if (name == "--duration") flags.duration_s = std::stod(value);
@@ -38,6 +50,24 @@ Flags parse(int argc, char** argv) {
     else throw std::invalid_argument("unknown flag " + name);
   }
   return flags;
+}
+// Tries a writer and a reader on every topic and prints which the permissions allowed.
+void probe_every_topic(flight::bus::Participant& participant) {
+  using namespace flight;
+  for (const TopicDescription& topic : all_topics) {
+    const std::string name(topic.topic_name);
+    auto report = [&](const char* kind, auto&& create) {
+      bool allowed = true;
+      try {
+        create();
+      } catch (const bus::BusError&) {
+        allowed = false;
+      }
+      std::printf("intruder: probe %s %s %s\n", name.c_str(), kind, allowed ? "allowed" : "refused");
+    };
+    report("publish", [&] { participant.create_writer(topic, bus::QosProfile::step_stream); });
+    report("subscribe", [&] { participant.create_reader(topic, bus::QosProfile::step_stream); });
+  }
 }
 }  // namespace
 
@@ -49,7 +79,9 @@ int main(int argc, char** argv) {
   try {
     flags = parse(argc, argv);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "usage: intruder [--dds V] [--domain ID] [--duration S] [--rotor-speed W]: %s\n",
+    std::fprintf(stderr,
+                 "usage: intruder [--dds V] [--domain ID] [--duration S] [--rotor-speed W] "
+                 "[--probe]: %s\n",
                  e.what());
     return 2;
   }
@@ -65,6 +97,11 @@ int main(int argc, char** argv) {
     std::printf("intruder: no participant: %s\n", e.what());
     return 1;
   }
+  if (flags.probe) {
+    probe_every_topic(*participant);
+    return 0;
+  }
+
   std::unique_ptr<bus::Writer<msg::RotorCommand>> writer;
   try {
     writer = std::make_unique<bus::Writer<msg::RotorCommand>>(*participant,

@@ -130,6 +130,36 @@ case "$1" in
     fi
     ;;
 
+  each_identity_may_publish_and_subscribe_only_as_the_issue_says)
+    # The issue's rules, written here independently of make_security.sh: who may publish each
+    # topic (replay republishes recordings), and who may read it.
+    declare -A publishers=(
+      [VehicleState]="dynamics replay" [RunInfo]="dynamics replay"
+      [RotorCommand]="autopilot replay" [AutopilotStatus]="autopilot replay"
+      [BodyLoads]="fluid replay" [FluidStatus]="fluid replay" [FlightControl]="operator replay")
+    declare -A subscribers=(
+      [VehicleState]="fluid autopilot monitor recorder" [RunInfo]="monitor recorder"
+      [RotorCommand]="fluid monitor recorder" [AutopilotStatus]="monitor recorder"
+      [BodyLoads]="dynamics monitor recorder" [FluidStatus]="monitor recorder"
+      [FlightControl]="dynamics monitor recorder")
+    "$here/deploy/make_security.sh" "$work/sec" 2>/dev/null
+    for vendor in fastdds cyclone; do
+      for role in dynamics autopilot fluid monitor recorder replay operator; do
+        FLIGHT_DDS_SECURITY_DIR="$work/sec" FLIGHT_DDS_SECURITY_IDENTITY="$role" \
+          "$intruder" --dds "$vendor" --domain 170 --probe 2>/dev/null | grep '^intruder: probe' > "$work/probe.txt" || true
+        for topic in "${!publishers[@]}"; do
+          for mode in publish subscribe; do
+            [[ $mode == publish ]] && allowed="${publishers[$topic]}" || allowed="${subscribers[$topic]}"
+            [[ " $allowed " == *" $role "* ]] && expected=allowed || expected=refused
+            grep -qx "intruder: probe $topic $mode $expected" "$work/probe.txt" \
+              || fail "$vendor: $role should be $expected to $mode $topic; probe said: $(grep " $topic $mode " "$work/probe.txt")"
+          done
+        done
+      done
+      echo "$vendor: every identity publishes and subscribes exactly as allowed (7 roles x 7 topics)"
+    done
+    ;;
+
   missing_security_file_is_named)
     "$here/deploy/make_security.sh" "$work/sec" autopilot 2>/dev/null
     rm "$work/sec/autopilot/permissions.p7s"
