@@ -8,7 +8,9 @@
 //
 // Prints one JSON line: cells, interface faces, pieces, rim links, components, closure and
 // consistency defects, milliseconds per step of the interface update (and per rotor zone),
-// milliseconds per pseudo-time iteration, one thread.
+// milliseconds per pseudo-time iteration, one thread, and the largest deviation of a fluid at
+// rest after three steps with the zones turned but not spinning (round-off where the
+// interfaces close).
 #include "cfd/gmsh_reader.hpp"
 #include "cfd/mesh_builder.hpp"
 #include "cfd/sliding_interface.hpp"
@@ -18,7 +20,9 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -97,17 +101,31 @@ int main(int argc, char** argv) {
     const int inner = config.max_inner_iterations;
     const cfd::IterationReport report = solver.step(1e-3);
     const double step_ms = 1e3 * seconds_since(iteration_start);
+    // Closure of the interfaces on this mesh: fluid at rest, the zones turned (non-conforming)
+    // but not spinning, so that walls (blades, fuselage) are at rest too and only an interface
+    // that does not close can set the fluid moving; three steps of 5 inner iterations.
+    for (std::size_t i = 0; i < rotor_count; ++i) sliding.set_angular_speed(i, 0.0);
+    cfd::SolverConfig uniform_config;
+    uniform_config.min_inner_iterations = 5;
+    uniform_config.max_inner_iterations = 5;
+    cfd::Solver uniform(sliding, uniform_config);
+    const cfd::Primitive wind = cfd::fluid_at_rest();
+    for (int step = 0; step < 3; ++step) uniform.step(0.5);
+    double deviation = 0.0;
+    for (cfd::Index c = 0; c < sliding.mesh().cell_count(); ++c)
+      for (int k = 0; k < cfd::variable_count; ++k)
+        deviation = std::max(deviation, std::abs(uniform.primitive(c)[k] - wind[k]));
     const cfd::InterfaceDiagnostics& d = sliding.diagnostics();
     std::printf(
         "{\"bench\":\"sliding\",\"cells\":%d,\"rotor_zones\":%zu,\"interface_faces\":%zu,\"pieces\":%zu,\"rim_links\":%zu,"
         "\"components\":%zu,\"closure_defect\":%.3g,\"consistency_defect\":%.3g,"
         "\"largest_correction\":%.3g,\"load_s\":%.2f,\"interface_update_ms_per_step\":%.2f,"
         "\"overlaps_ms_per_step\":%.2f,\"interface_update_ms_per_rotor_zone\":%.2f,\"physical_step_ms\":%.2f,"
-        "\"inner_iterations\":%d,\"pseudo_iteration_ms\":%.2f}\n",
+        "\"inner_iterations\":%d,\"pseudo_iteration_ms\":%.2f,\"rest_max_deviation\":%.3g}\n",
         sliding.mesh().cell_count(), rotor_count, interface_faces, d.pieces, d.rim_links, d.components,
         d.closure_defect, d.consistency_defect, d.largest_correction, load_seconds, update_ms,
         overlap_ms, update_ms / static_cast<double>(rotor_count), step_ms, report.iterations > 0 ? report.iterations : inner,
-        step_ms / (report.iterations > 0 ? report.iterations : inner));
+        step_ms / (report.iterations > 0 ? report.iterations : inner), deviation);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_sliding: %s\n", e.what());

@@ -201,6 +201,76 @@ TEST(SlidingMesh, ClosedBoxOfIndependentlyMeshedZonesConservesMassAndEnergy) {
   EXPECT_NEAR(after[4], before[4], 1e-13 * before[4]) << "energy";
 }
 
+// An arm's end against a rotor zone (as on the coarse sd03 mesh): a patch of the fuselage side
+// of rotor_2's cylinder is a wall, not an interface, so part of the rotor side has no fluid
+// across. Its uncovered remainder becomes a slip wall that closes the cells, so a fluid at rest
+// stays at rest with the zones turned to non-conforming angles, and the closed box conserves
+// its mass with the zones spinning.
+Mesh rotor_box_with_arm_end(BoundaryKind outer) {
+  PatchKinds kinds{{"outer", outer}};
+  for (const std::string& name : interface_names) kinds[name] = BoundaryKind::interface;
+  MeshElements elements = mesh_geo_file(CFD_SLIDING_TEST_DIR "/rotor_zones.geo", {{"h", 0.3}, {"hr", 0.15}}, kinds);
+  separate_zones_at_interfaces(elements);
+  std::vector<Index> node_zone(elements.node_position.size(), -1);
+  for (Index c = 0; c < elements.cell_count(); ++c)
+    for (Index k = elements.cell_node_offset[c]; k < elements.cell_node_offset[c + 1]; ++k)
+      node_zone[static_cast<std::size_t>(elements.cell_node[k])] = elements.cell_zone[c];
+  const Index fuselage = static_cast<Index>(std::find(elements.zone_names.begin(), elements.zone_names.end(), "fuselage_zone") -
+                                            elements.zone_names.begin());
+  const Index rotor_2_interface = static_cast<Index>(
+      std::find_if(elements.patches.begin(), elements.patches.end(), [](const PatchSpec& p) { return p.name == "interface_rotor_2"; }) -
+      elements.patches.begin());
+  elements.patches.push_back({"arm_end", BoundaryKind::slip_wall});
+  const Vec3 arm_axis_point(0.73, 0.0, 0.1);  // where an arm along x would meet rotor_2's cylinder
+  for (Index b = 0; b < elements.boundary_face_count(); ++b) {
+    if (elements.boundary_face_patch[b] != rotor_2_interface) continue;
+    Vec3 centroid = Vec3::Zero();
+    bool fuselage_side = true;
+    const Index first = elements.boundary_face_node_offset[b], end = elements.boundary_face_node_offset[b + 1];
+    for (Index k = first; k < end; ++k) {
+      const Index n = elements.boundary_face_node[k];
+      centroid += elements.node_position[static_cast<std::size_t>(n)] / static_cast<double>(end - first);
+      fuselage_side = fuselage_side && node_zone[static_cast<std::size_t>(n)] == fuselage;
+    }
+    if (fuselage_side && (centroid - arm_axis_point).norm() < 0.15)
+      elements.boundary_face_patch[b] = static_cast<Index>(elements.patches.size() - 1);
+  }
+  return build_mesh(elements);
+}
+
+TEST(SlidingMesh, UncoveredPartOfAnInterfaceIsAWallThatKeepsTheFluidAtRest) {
+  SlidingMesh sliding(rotor_box_with_arm_end(BoundaryKind::far_field), spinning_zones());
+  SolverConfig config = fixed_inner_iterations(6);
+  Solver solver(sliding, config);
+  const std::vector<double> turned{0.4, -0.9, 1.3};
+  sliding.set_angles(turned);
+  for (std::size_t i = 0; i < turned.size(); ++i) sliding.set_angular_speed(i, 0.0);
+  solver.refresh_sliding_geometry();
+  for (int step = 0; step < 15; ++step) solver.step(0.05);
+  const InterfaceDiagnostics& d = sliding.diagnostics();
+  std::cout << "arm end: wall remainders " << d.wall_remainders << ", closure defect " << d.closure_defect
+            << ", max deviation " << max_deviation(solver, sliding.mesh(), fluid_at_rest()) << "\n";
+  EXPECT_GT(d.wall_remainders, 3u);
+  EXPECT_LT(d.closure_defect, 1e-12);
+  EXPECT_LT(max_deviation(solver, sliding.mesh(), fluid_at_rest()), 1e-12);
+}
+
+TEST(SlidingMesh, ClosedBoxWithAnArmEndConservesMassWithZonesSpinning) {
+  SlidingMesh sliding(rotor_box_with_arm_end(BoundaryKind::slip_wall), spinning_zones());
+  SolverConfig config = fixed_inner_iterations(4);
+  config.pseudo_time_step = PseudoTimeStep::global;
+  Solver solver(sliding, config);
+  solver.set_state([](const Vec3& x) {
+    const double bump = std::exp(-4.0 * (x - Vec3(0.6, 0.0, 0.1)).squaredNorm());
+    return Primitive{1.0 + 0.3 * bump, 0.1, 0.0, -0.05, (1.0 + 0.4 * bump) / heat_capacity_ratio};
+  });
+  const auto before = totals(solver, sliding.mesh());
+  for (int step = 0; step < 15; ++step) solver.step(0.05);
+  const auto after = totals(solver, sliding.mesh());
+  EXPECT_GT(sliding.diagnostics().wall_remainders, 3u);
+  EXPECT_NEAR(after[0], before[0], 1e-13 * before[0]) << "mass";
+}
+
 // A smooth density blob at constant pressure, advected by a uniform stream through rotor_2's
 // interfaces (and past the coaxial pair): with the zones spinning it must come out as it does
 // with them at rest (conforming interfaces, where the pieces are the faces), and its error

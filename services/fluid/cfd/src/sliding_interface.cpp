@@ -269,6 +269,22 @@ struct DisjointSets {
 
 using Demand = Eigen::Vector4d;  // area vector (3) and grid flux x_dot.S (1) of a face
 
+// The largest area that two polygonal rims of radius >= r can leave uncovered on a disc face of
+// longest edge L: a sliver between two chords, L times the sagitta L^2/(8r). Twice that is no
+// sliver but a part of the interface that the other side lacks (see update_interfaces). On the
+// cylinder the two sides tile the same band in (R theta, axial) exactly, rims included, so
+// anything beyond round-off uncovered there is such a part.
+double largest_rim_sliver(const Polygon& p, bool cylinder) {
+  if (cylinder) return 1e-9 * signed_area(p);
+  double longest = 0.0, nearest = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < p.count; ++i) {
+    const Vec2& a = p.corner[static_cast<std::size_t>(i)];
+    longest = std::max(longest, (p.corner[static_cast<std::size_t>((i + 1) % p.count)] - a).norm());
+    nearest = std::min(nearest, a.norm());
+  }
+  return longest * longest * longest / (8.0 * std::max(nearest, 1e-300));
+}
+
 }  // namespace
 
 // A surface of revolution of one interface (a disc or the cylinder) with the faces of its two
@@ -656,6 +672,7 @@ void SlidingMesh::update_interfaces(const Vec3& velocity, const Vec3& angular_ve
   std::vector<Index> face_of_node, zone_of_node;
   std::vector<Demand> demand;
   std::vector<double> surface_area;  // of each node's polygon on the common surface
+  std::vector<double> sliver_bound;  // largest_rim_sliver of each node's polygon
   std::vector<RawPiece> edges;
   double total_face_area = 0.0;
   for (const SurfaceOfRevolution& surface : s.list) {
@@ -670,6 +687,7 @@ void SlidingMesh::update_interfaces(const Vec3& velocity, const Vec3& angular_ve
         total_face_area += area.norm();
         polygons[static_cast<std::size_t>(side)].push_back(surface_polygon(mesh_, surface, f));
         surface_area.push_back(signed_area(polygons[static_cast<std::size_t>(side)].back()));
+        sliver_bound.push_back(largest_rim_sliver(polygons[static_cast<std::size_t>(side)].back(), surface.cylinder));
       }
     const Index side_b_base = base + static_cast<Index>(surface.faces[0].size());
     std::vector<Box2> boxes;
@@ -714,6 +732,21 @@ void SlidingMesh::update_interfaces(const Vec3& velocity, const Vec3& angular_ve
   }
   const std::size_t nodes = face_of_node.size();
   const std::size_t real_pieces = edges.size();
+  // A face whose uncovered part exceeds twice the largest rim sliver borders a part of the
+  // interface where the other side is not fluid (the end of an arm against a rotor zone): its
+  // uncovered remainder is a slip wall, an edge of the graph to one extra "wall" node that has
+  // no closure of its own to meet, so it also takes up the small curvature mismatch of the
+  // partly covered faces around such a part. Rim slivers stay with the closure correction (a
+  // wall there would stop a free stream).
+  std::vector<double> covered(nodes, 0.0), wall_share(nodes, 0.0);
+  for (const RawPiece& e : edges) {
+    covered[static_cast<std::size_t>(e.from)] += e.weight;
+    covered[static_cast<std::size_t>(e.to)] += e.weight;
+  }
+  for (std::size_t i = 0; i < nodes; ++i) {
+    const double uncovered = std::max(0.0, surface_area[i] - covered[i]);
+    if (uncovered > 2.0 * sliver_bound[i]) wall_share[i] = uncovered / surface_area[i];
+  }
   diagnostics_ = InterfaceDiagnostics{};
   pieces_.clear();
   if (nodes == 0) return;
@@ -762,38 +795,57 @@ void SlidingMesh::update_interfaces(const Vec3& velocity, const Vec3& angular_ve
       components.unite(static_cast<std::size_t>(from), static_cast<std::size_t>(to));
     }
   }
-  diagnostics_.rim_links = edges.size() - real_pieces;
+  const std::size_t links_end = edges.size();
+  diagnostics_.rim_links = links_end - real_pieces;
+  const Index wall_node = static_cast<Index>(nodes);
+  for (std::size_t i = 0; i < nodes; ++i)
+    if (wall_share[i] > 0.0)
+      edges.push_back({static_cast<Index>(i), wall_node, wall_share[i] * surface_area[i], wall_share[i] * demand[i],
+                       mesh_.face_centroid[face_of_node[i]]});
+  diagnostics_.wall_remainders = edges.size() - links_end;
+  const std::size_t graph_nodes = nodes + 1;
+  DisjointSets joined(graph_nodes);
+  for (const RawPiece& e : edges) joined.unite(static_cast<std::size_t>(e.from), static_cast<std::size_t>(e.to));
 
-  // Right-hand sides r = S - B g, made consistent per (joined) component: the part that is
-  // not is the closure the interface cannot have (reported, then spread evenly).
-  std::vector<Demand> rhs = demand;
+  // Right-hand sides r = S - B g, made consistent per joined component: the part that is not
+  // is the closure the interface cannot have (reported, then spread evenly). The wall node's
+  // component needs no such step: the wall node takes up whatever is left.
+  std::vector<Demand> rhs(graph_nodes, Demand::Zero());
+  std::copy(demand.begin(), demand.end(), rhs.begin());
   for (const RawPiece& e : edges) {
     rhs[static_cast<std::size_t>(e.from)] -= e.first_guess;
     rhs[static_cast<std::size_t>(e.to)] += e.first_guess;
   }
+  const std::size_t wall_component = joined.find(static_cast<std::size_t>(wall_node));
   std::map<std::size_t, std::pair<Demand, int>> component_sum;
   for (std::size_t i = 0; i < nodes; ++i) {
-    auto& [sum, count] = component_sum.try_emplace(components.find(i), Demand::Zero(), 0).first->second;
+    auto& [sum, count] = component_sum.try_emplace(joined.find(i), Demand::Zero(), 0).first->second;
     sum += rhs[i];
     ++count;
   }
-  for (const auto& [root, entry] : component_sum)
+  std::vector<char> grounded(graph_nodes, 0);
+  grounded[static_cast<std::size_t>(wall_node)] = 1;
+  for (const auto& [root, entry] : component_sum) {
+    if (root == wall_component) continue;
+    grounded[root] = 1;
     diagnostics_.consistency_defect = std::max(diagnostics_.consistency_defect, entry.first.head<3>().norm() / mean_face_area);
+  }
   for (std::size_t i = 0; i < nodes; ++i) {
-    const auto& [sum, count] = component_sum[components.find(i)];
+    const std::size_t root = joined.find(i);
+    if (root == wall_component) continue;
+    const auto& [sum, count] = component_sum[root];
     rhs[i] -= sum / count;
   }
-  std::vector<char> grounded(nodes, 0);
-  for (const auto& [root, entry] : component_sum) grounded[root] = 1;
   std::array<std::vector<double>, 4> lambda;
   for (int k = 0; k < 4; ++k) {
-    lambda[static_cast<std::size_t>(k)].resize(nodes);
-    for (std::size_t i = 0; i < nodes; ++i) lambda[static_cast<std::size_t>(k)][i] = rhs[i][k];
+    lambda[static_cast<std::size_t>(k)].resize(graph_nodes);
+    for (std::size_t i = 0; i < graph_nodes; ++i) lambda[static_cast<std::size_t>(k)][i] = rhs[i][k];
   }
   solve_laplacian(edges, grounded, lambda);
 
   // The corrected pieces, and what closure is left.
-  std::vector<Demand> closure = demand;
+  std::vector<Demand> closure(graph_nodes, Demand::Zero());
+  std::copy(demand.begin(), demand.end(), closure.begin());
   pieces_.reserve(edges.size());
   for (std::size_t p = 0; p < edges.size(); ++p) {
     const RawPiece& e = edges[p];
@@ -808,16 +860,17 @@ void SlidingMesh::update_interfaces(const Vec3& velocity, const Vec3& angular_ve
           std::max(diagnostics_.largest_correction, (corrected - e.first_guess).head<3>().norm() / e.weight);
     OverlapPiece piece;
     piece.face_a = face_of_node[static_cast<std::size_t>(e.from)];
-    piece.face_b = face_of_node[static_cast<std::size_t>(e.to)];
+    piece.face_b = e.to == wall_node ? -1 : face_of_node[static_cast<std::size_t>(e.to)];
     piece.cell_a = mesh_.face_owner[piece.face_a];
-    piece.cell_b = mesh_.face_owner[piece.face_b];
+    piece.cell_b = e.to == wall_node ? -1 : mesh_.face_owner[piece.face_b];
     piece.area_vector = corrected.head<3>();
     piece.grid_flux = corrected[3];
     piece.centroid = e.centroid;
     piece.overlap_area = p < real_pieces ? e.weight : 0.0;
     pieces_.push_back(piece);
   }
-  for (const Demand& c : closure) diagnostics_.closure_defect = std::max(diagnostics_.closure_defect, c.head<3>().norm() / mean_face_area);
+  for (std::size_t i = 0; i < nodes; ++i)
+    diagnostics_.closure_defect = std::max(diagnostics_.closure_defect, closure[i].head<3>().norm() / mean_face_area);
   diagnostics_.pieces = real_pieces;
 }
 

@@ -1,5 +1,6 @@
 #include "cfd/solver.hpp"
 
+#include "cfd/boundary.hpp"
 #include "cfd/roe.hpp"
 
 #include <Eigen/Dense>
@@ -112,7 +113,7 @@ void Solver::refresh_sliding_geometry() {
   cell_piece_offset_.assign(static_cast<std::size_t>(cells) + 1, 0);
   for (const OverlapPiece& p : pieces) {
     ++cell_piece_offset_[static_cast<std::size_t>(p.cell_a) + 1];
-    ++cell_piece_offset_[static_cast<std::size_t>(p.cell_b) + 1];
+    if (p.cell_b >= 0) ++cell_piece_offset_[static_cast<std::size_t>(p.cell_b) + 1];
   }
   for (Index c = 0; c < cells; ++c) cell_piece_offset_[c + 1] += cell_piece_offset_[c];
   cell_piece_.resize(static_cast<std::size_t>(cell_piece_offset_[cells]));
@@ -126,6 +127,7 @@ void Solver::refresh_sliding_geometry() {
     Index e = fill[p.cell_a]++;
     cell_piece_[e] = static_cast<Index>(k);
     cell_piece_sign_[e] = 1.0;
+    if (p.cell_b < 0) continue;  // an uncovered remainder: a wall of cell_a only
     e = fill[p.cell_b]++;
     cell_piece_[e] = static_cast<Index>(k);
     cell_piece_sign_[e] = -1.0;
@@ -204,19 +206,27 @@ void Solver::evaluate_piece_fluxes() {
 #pragma omp parallel for schedule(static)
   for (Index k = 0; k < piece_count; ++k) {
     const OverlapPiece& p = pieces[k];
-    Primitive left = state_at(p.cell_a, p.centroid);
-    Primitive right = state_at(p.cell_b, p.centroid);
-    if (!(left[0] > 0.0 && left[4] > 0.0 && right[0] > 0.0 && right[4] > 0.0)) {
-      left = w_[p.cell_a];
-      right = w_[p.cell_b];
-    }
     const double area = p.area_vector.norm();
     if (!(area > 0.0)) {
       piece_flux_[k] = Conserved{};
       piece_wave_area_[k] = 0.0;
       continue;
     }
-    const RiemannFlux result = roe_flux(left, right, p.area_vector / area, area, p.grid_flux / area, entropy_fix);
+    const Vec3 n = p.area_vector / area;
+    const double grid_speed = p.grid_flux / area;
+    Primitive left = state_at(p.cell_a, p.centroid);
+    Primitive right;
+    if (p.cell_b >= 0) {
+      right = state_at(p.cell_b, p.centroid);
+      if (!(left[0] > 0.0 && left[4] > 0.0 && right[0] > 0.0 && right[4] > 0.0)) {
+        left = w_[p.cell_a];
+        right = w_[p.cell_b];
+      }
+    } else {
+      if (!(left[0] > 0.0 && left[4] > 0.0)) left = w_[p.cell_a];
+      right = slip_wall_ghost(left, n, grid_speed);
+    }
+    const RiemannFlux result = roe_flux(left, right, n, area, grid_speed, entropy_fix);
     piece_flux_[k] = result.flux;
     piece_wave_area_[k] = result.max_wave_speed * area;
   }

@@ -59,9 +59,15 @@
 // across it (solver.cpp); the MUSCL state on a piece is the cell's limited gradient taken to
 // the piece centroid. The limiter is not re-checked at the piece centroids.
 //
-// Not handled: interfaces whose sides do not close (a rotor zone cut by walls that the other
-// side does not have), which leave the closure defect of InterfaceDiagnostics nonzero; more
-// than one cylinder per interface; parallel (OpenMP) overlap computation.
+// Where one side has fluid and the other has none (on the coarse sd03 mesh, the end of each arm
+// touches the lower rotor zone's cylinder: about 0.007 L^2 of it has no fuselage-zone face), a
+// face whose uncovered part is larger than twice the largest sliver that two polygonal rims can
+// leave (L^3/(8r) for longest edge L at radius r) keeps that remainder as a slip wall
+// (OverlapPiece with cell_b = -1). What is left uncovered below that bound and is no rim
+// sliver cannot be closed consistently: InterfaceDiagnostics::consistency_defect and
+// closure_defect then show it, spread evenly over the component's faces.
+//
+// Not handled: more than one cylinder per interface; parallel (OpenMP) overlap computation.
 
 #include "cfd/gmsh_reader.hpp"
 #include "cfd/mesh.hpp"
@@ -107,7 +113,9 @@ struct RotatingZone {
 };
 
 // One overlap of an interface face of side A with one of side B: an extra face of the flux
-// loop between cell_a and cell_b.
+// loop between cell_a and cell_b. With cell_b = face_b = -1 it is the uncovered remainder of
+// face_a (the other side is not fluid there, e.g. the end of an arm touching a rotor zone): a
+// slip wall of cell_a.
 struct OverlapPiece {
   Index cell_a = 0, cell_b = 0;
   Index face_a = 0, face_b = 0;    // the mesh faces whose overlap this is
@@ -121,6 +129,7 @@ struct OverlapPiece {
 struct InterfaceDiagnostics {
   std::size_t pieces = 0;
   std::size_t rim_links = 0;
+  std::size_t wall_remainders = 0;     // faces not covered by the other side: their remainder is a wall
   std::size_t components = 0;          // connected components of the face-overlap graph
   double consistency_defect = 0.0;     // largest |sum of demands| of a component (group), relative to the mean face area
   double closure_defect = 0.0;         // largest |S_f - sum_p s_p| after the correction, relative to the mean face area
