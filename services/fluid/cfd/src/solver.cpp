@@ -92,6 +92,7 @@ Solver::Solver(const Mesh& mesh, const SolverConfig& config, SlidingMesh* slidin
 
 void Solver::refresh_sliding_geometry() {
   if (sliding_ == nullptr) return;
+  sliding_geometry_stale_ = false;
   const Index cells = mesh_.cell_count();
   sliding_->update_interfaces(frame_velocity_, frame_angular_velocity_, grid_speed_normal_);
   // Faces and stencils of the rotating cells turn with them.
@@ -316,7 +317,12 @@ void Solver::choose_global_pseudo_time_step() {
 void Solver::set_rigid_motion(const Vec3& velocity, const Vec3& angular_velocity) {
   frame_angular_velocity_ = angular_velocity;
   frame_velocity_ = velocity;
-  if (sliding_ != nullptr) return refresh_sliding_geometry();
+  // The sliding mesh's grid speeds and piece grid fluxes depend on the motion too; step()
+  // recomputes them with the interfaces (once per step, however often the motion is set).
+  if (sliding_ != nullptr) {
+    sliding_geometry_stale_ = true;
+    return;
+  }
   for (Index f = 0; f < mesh_.face_count(); ++f)
     grid_speed_normal_[f] = (velocity + angular_velocity.cross(mesh_.face_centroid[f])).dot(geometry_.unit_normal[f]);
 }
@@ -425,6 +431,7 @@ IterationReport Solver::step(double dt) {
 IterationReport Solver::iterate_steady(int max_iterations, double residual_drop) {
   if (config_.time_mode != TimeMode::steady)
     throw std::logic_error("Solver::iterate_steady needs TimeMode::steady");
+  if (sliding_geometry_stale_) refresh_sliding_geometry();
   return pseudo_time_march(BackwardDifference{}, 1, max_iterations, residual_drop);
 }
 

@@ -95,7 +95,9 @@ class Solver {
   void set_rigid_motion(const Vec3& velocity, const Vec3& angular_velocity);
 
   // Re-reads the sliding mesh's geometry (after SlidingMesh::set_angles, say): overlaps,
-  // grid speeds, stencils. step() does it itself.
+  // grid speeds, stencils. step() does it itself (after turning the zones), and so does
+  // iterate_steady after set_rigid_motion; with a sliding mesh, set_rigid_motion only records
+  // the motion for the next refresh.
   void refresh_sliding_geometry();
   // Flux of each overlap piece of the last residual evaluation (out of cell_a), for tests.
   const std::vector<Conserved>& piece_fluxes() const { return piece_flux_; }
@@ -144,6 +146,7 @@ class Solver {
 
   // Sliding mesh (null for a single rigid mesh).
   SlidingMesh* sliding_ = nullptr;
+  bool sliding_geometry_stale_ = false;  // the motion changed since the last refresh
   std::vector<Vec3> unrotated_to_face_, unrotated_weight_;  // stencil vectors at zero angles
   std::vector<Index> interface_faces_;         // boundary faces of interface patches
   std::vector<Index> across_offset_;           // CSR per interface face: cells across, overlap weights
