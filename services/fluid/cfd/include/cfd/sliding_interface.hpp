@@ -6,20 +6,30 @@
 //
 // How to use it (the solver does the per-step work itself):
 //
-//   Mesh mesh = read_zone_files({"fuselage_zone.msh", "rotor_0.msh", ...}, kinds);
-//   SlidingMesh sliding(std::move(mesh), {{"rotor_0", hub_point, axis, 2.5, RotationSense::counter_clockwise}, ...});
-//   Solver solver(sliding, config);       // owns nothing of the mesh; `sliding` must outlive it
-//   sliding.set_angular_speed(0, 2.6);    // any time, e.g. from the commanded rotor speed
+//   // flight_mesh's zone files, in the order of cfd::zone_names(vehicle):
+//   Mesh mesh = read_zone_files({"fuselage_zone.msh", "rotor_0.msh", ...}, vehicle_patch_kinds(vehicle));
+//   // one RotatingZone per rotor, e.g. from cfd::rotor_zones(vehicle, preset.geometry)[i]:
+//   //   {"rotor_<i>", zone.hub_m, zone.axis, |omega_i|, sense}
+//   SlidingMesh sliding(std::move(mesh), zones);
+//   Solver solver(sliding, config);       // refers to sliding.mesh(); `sliding` must outlive it
+//   sliding.set_angular_speed(i, w);      // any time, e.g. the commanded rotor speed [rad per time unit]
 //   solver.set_rigid_motion(V, omega);    // the whole domain's motion, as for a single zone
 //   solver.step(dt);                      // turns every zone by omega_i dt, recomputes overlaps, marches
+//
+// Units: lengths are those of the mesh files, and the axis points must be in the same units.
+// flight_mesh writes metres while the solver's lengths are in L (DESIGN.md section 4), so scale
+// the node positions (and hub_m) by 1/L, or the speeds, consistently: omega [rad per time
+// unit] with time in L/c.
 //
 // A single Gmsh file whose physical volumes are the zones and whose interface surfaces are
 // shared (conforming at the start) works too: read_gmsh_elements, separate_zones_at_interfaces,
 // build_mesh.
 //
-// Interfaces. Every patch of BoundaryKind::interface holds the faces of both of its sides (a
-// patch name like interface_rotor_0 appears in both zone files); the side of a face is the zone
-// of its cell. Each interface is split into its surfaces of revolution about the rotating
+// Interfaces. A patch of BoundaryKind::interface holds the faces of both of its sides (a patch
+// name like interface_rotor_0 appears in both zone files; the side of a face is the zone of its
+// cell), or one side only: two one-sided patches are the two sides of one interface when each
+// one's name ends with "_" and the other's zone name (interface_rotor_0_rotor_1 in rotor_0 and
+// interface_rotor_1_rotor_0 in rotor_1, as flight_mesh names a coaxial pair's common disc). Each interface is split into its surfaces of revolution about the rotating
 // zone's axis: planar discs or annuli (all nodes of a face at one axial position) and one
 // cylinder (the other faces). The faces of the two sides are mapped onto the common surface,
 // (u, v) in the plane for a disc, (R theta, axial) for the cylinder, clipped against each
