@@ -6,7 +6,8 @@
 #                    [--dds fastdds|cyclone] [--dds-fluid V] [--dds-dynamics V]
 #                    [--dds-autopilot V] [--dds-monitor V] [--domain ID|auto] [--no-setup] [--quiet]
 #                    [--autopilot-config FILE] [--external-autopilot] [--match-timeout S]
-#                    [--secure]
+#                    [--secure] [--checkpoint-every STEPS] [--resume] [--supervise]
+#                    [--max-restarts N]
 #
 # --external-autopilot starts everything but the built-in autopilot and waits (up to
 # --match-timeout, default 300 s then) for any DDS participant that publishes RotorCommand:
@@ -21,6 +22,14 @@
 # permissions, AES-GCM-GMAC encryption), each service as its own identity from
 # FLIGHT_DDS_SECURITY_DIR, or from OUT/security, made there by deploy/make_security.sh if absent.
 # Every role must then use the same vendor (Fast DDS or Cyclone).
+#
+# Checkpoints: every service saves its state every --checkpoint-every steps (default 1000; 0
+# = never) into OUT/checkpoints/<role>/. --resume continues the flight in OUT from the newest
+# step that every role saved; the result is identical, bit for bit, to a flight that was never
+# interrupted. --supervise (the default for --fidelity resolved) does that by itself: when a
+# service dies, the others are stopped and all are started again from the newest checkpoint,
+# up to --max-restarts times (default 3). The logs of a failed attempt are kept as
+# <role>.attemptN.log.
 #
 # Everything the flight writes goes to --out (default flights/<scenario>-<fidelity>):
 # history.csv, summary.json, flight.mcap (every message), report/ (figures and numbers from
@@ -43,6 +52,10 @@ match_timeout=""
 autopilot_config=""
 external=0
 secure=0
+checkpoint_every=1000
+resume=0
+supervise=""
+max_restarts=3
 while (($#)); do
   case "$1" in
     --scenario) scenario="$2"; shift 2 ;;
@@ -62,18 +75,33 @@ while (($#)); do
     --no-setup) setup=0; shift ;;
     --quiet) quiet=1; shift ;;
     --secure) secure=1; shift ;;
+    --checkpoint-every) checkpoint_every="$2"; shift 2 ;;
+    --resume) resume=1; shift ;;
+    --supervise) supervise=1; shift ;;
+    --max-restarts) max_restarts="$2"; shift 2 ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d'; exit 0 ;;
     *) echo "flight.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
 [[ -f "$scenario" ]] || { echo "flight.sh: scenario file not found: $scenario" >&2; exit 2; }
+[[ "$checkpoint_every" =~ ^[0-9]+$ ]] || { echo "flight.sh: --checkpoint-every must be a number of steps, got '$checkpoint_every'" >&2; exit 2; }
+[[ "$max_restarts" =~ ^[0-9]+$ ]] || { echo "flight.sh: --max-restarts must be a number, got '$max_restarts'" >&2; exit 2; }
+[[ -n "$supervise" ]] || { [[ "$fidelity" == resolved ]] && supervise=1 || supervise=0; }
+if [[ $external == 1 && ( $resume == 1 || $supervise == 1 ) ]]; then
+  echo "flight.sh: --resume and --supervise need the built-in autopilot (an external one keeps no checkpoints)" >&2
+  exit 2
+fi
 if [[ $setup == 1 ]]; then "$here/deploy/setup.sh" --quiet; fi
 
 name="$(basename "$scenario" .json)"
 out="${out:-$here/flights/$name-$fidelity}"
 mkdir -p "$out"
 out="$(cd "$out" && pwd)"
-rm -f "$out"/history.csv "$out"/summary.json "$out"/flight.mcap "$out"/*.log "$out"/*_stats.json
+if [[ $resume == 0 ]]; then
+  rm -f "$out"/history.csv "$out"/history.csv.partial "$out"/summary.json "$out"/flight.mcap "$out"/*.log \
+        "$out"/*_stats.json
+  rm -rf "$out/checkpoints"
+fi
 
 # One domain per flight on this machine: an exclusive lock per domain id, inherited by the
 # services (the lock is released when the last of them exits).
@@ -128,65 +156,109 @@ run_as() {  # role command... : runs the command as the role's DDS Security iden
   exec "$@"
 }
 
+roles=(dynamics autopilot fluid monitor recorder)
+checkpoint_flags=(--checkpoint-dir "$out/checkpoints" --checkpoint-every "$checkpoint_every")
+attempt_flags=()  # --resume-step K when continuing from a checkpoint
+# The newest step that every role has saved ("" if none).
+newest_checkpoint() {
+  local r
+  for r in "${roles[@]}"; do
+    ls "$out/checkpoints/$r" 2>/dev/null || true
+  done | sed -n 's/^\([0-9][0-9]*\)\.json$/\1/p' | sort -n | uniq -c | awk -v n=${#roles[@]} '$1 == n { s = $2 } END { print s }' || true
+}
+
 declare -A pid=()
 start() {  # role binary [args...]
   local role="$1" binary="$2"; shift 2
   local v="${vendor[$role]:-$vendor_all}"
-  run_as "$role" "$build/$binary" --dds "$v" "${common[@]}" "$@" 2>"$out/$role.log" &
+  run_as "$role" "$build/$binary" --dds "$v" "${common[@]}" "${checkpoint_flags[@]}" "${attempt_flags[@]}" "$@" \
+    2>"$out/$role.log" &
   pid[$role]=$!
 }
 stop_all() { for r in "${!pid[@]}"; do kill "${pid[$r]}" 2>/dev/null || true; done; }
 # Ctrl-C: ask dynamics to end the flight cleanly at its next step; the others follow.
 trap 'kill -INT "${pid[dynamics]}" 2>/dev/null || true' INT
 trap 'stop_all' TERM
-
 [[ $quiet == 1 ]] && progress=(--no-progress) || progress=()
-start dynamics services/dynamics/service/dynamics --observers 2 --stats "$out/dynamics_stats.json"
-if [[ $external == 0 ]]; then
-  start autopilot services/autopilot/service/autopilot --observers 2 --stats "$out/autopilot_stats.json"
-  monitor_flags=()
-else
-  echo "flight.sh: waiting for an external autopilot: a participant on DDS domain $domain that" \
-       "publishes RotorCommand (see the README)" >&2
-  monitor_flags=(--no-autopilot-status)
-fi
-start fluid services/fluid/service/fluid --observers 2 --stats "$out/fluid_stats.json"
-# The monitor's progress line goes to the terminal (stderr); its summary to stdout.
-run_as monitor "$build/services/recorder/flight_monitor" --dds "${vendor[monitor]:-$vendor_all}" "${common[@]}" \
-    --out "$out" "${progress[@]}" "${monitor_flags[@]}" > "$out/summary.txt" &
-pid[monitor]=$!
-# The recorder (observer 2) writes every topic to flight.mcap; its one-line summary to recorder.txt.
-run_as recorder "$build/services/recorder/recorder" --dds "$vendor_all" "${common[@]}" --out "$out/flight.mcap" \
-    > "$out/recorder.txt" 2> "$out/recorder.log" &
-pid[recorder]=$!
 
-# Wait for every process. Once one has failed, the others stop by themselves within their
-# step timeout (they notice the failed role); whatever still runs after that grace is killed,
-# so a flight never hangs.
-grace=$(( ${step_timeout:-10} + 10 ))  # [s]
-status=0
-failed=()
-declare -A done_role=()
-failed_at=""
-while ((${#done_role[@]} < ${#pid[@]})); do
-  for role in "${!pid[@]}"; do
-    [[ -n "${done_role[$role]:-}" ]] && continue
-    kill -0 "${pid[$role]}" 2>/dev/null && continue
-    done_role[$role]=1
-    if ! wait "${pid[$role]}"; then
-      status=1; failed+=("$role"); failed_at="${failed_at:-$SECONDS}"
-    fi
-  done
-  if [[ -n "$failed_at" ]] && (( SECONDS - failed_at > grace )); then
+# One attempt at the flight: starts every service and waits for all of them; sets status
+# (0: the flight ended cleanly) and failed (the roles that did not).
+fly_once() {
+  pid=()
+  start dynamics services/dynamics/service/dynamics --observers 2 --stats "$out/dynamics_stats.json"
+  if [[ $external == 0 ]]; then
+    start autopilot services/autopilot/service/autopilot --observers 2 --stats "$out/autopilot_stats.json"
+    monitor_flags=()
+  else
+    echo "flight.sh: waiting for an external autopilot: a participant on DDS domain $domain that" \
+         "publishes RotorCommand (see the README)" >&2
+    monitor_flags=(--no-autopilot-status)
+  fi
+  start fluid services/fluid/service/fluid --observers 2 --stats "$out/fluid_stats.json"
+  # The monitor's progress line goes to the terminal (stderr); its summary to stdout.
+  run_as monitor "$build/services/recorder/flight_monitor" --dds "${vendor[monitor]:-$vendor_all}" "${common[@]}" \
+      "${checkpoint_flags[@]}" "${attempt_flags[@]}" --out "$out" "${progress[@]}" "${monitor_flags[@]}" \
+      > "$out/summary.txt" &
+  pid[monitor]=$!
+  # The recorder (observer 2) writes every topic to flight.mcap; its one-line summary to recorder.txt.
+  run_as recorder "$build/services/recorder/recorder" --dds "$vendor_all" "${common[@]}" "${checkpoint_flags[@]}" \
+      "${attempt_flags[@]}" --out "$out/flight.mcap" > "$out/recorder.txt" 2> "$out/recorder.log" &
+  pid[recorder]=$!
+
+  # Wait for every process. Once one has failed, the others stop by themselves within their
+  # step timeout (they notice the failed role); whatever still runs after that grace is killed,
+  # so a flight never hangs. Supervised, the others are killed at once: the flight goes on
+  # from a checkpoint anyway.
+  local grace=$(( ${step_timeout:-10} + 10 ))  # [s]
+  (( supervise )) && grace=0
+  status=0
+  failed=()
+  local -A done_role=()
+  local failed_at="" role
+  while ((${#done_role[@]} < ${#pid[@]})); do
     for role in "${!pid[@]}"; do
       [[ -n "${done_role[$role]:-}" ]] && continue
-      echo "flight.sh: $role did not stop within ${grace} s of the failure of ${failed[0]}: killing it" >&2
-      kill -9 "${pid[$role]}" 2>/dev/null || true
-      wait "${pid[$role]}" 2>/dev/null || true
-      done_role[$role]=1; failed+=("$role")
+      kill -0 "${pid[$role]}" 2>/dev/null && continue
+      done_role[$role]=1
+      if ! wait "${pid[$role]}"; then
+        status=1; failed+=("$role"); failed_at="${failed_at:-$SECONDS}"
+      fi
     done
+    if [[ -n "$failed_at" ]] && (( SECONDS - failed_at >= grace )); then
+      for role in "${!pid[@]}"; do
+        [[ -n "${done_role[$role]:-}" ]] && continue
+        (( supervise )) || echo "flight.sh: $role did not stop within ${grace} s of the failure of ${failed[0]}: killing it" >&2
+        kill -9 "${pid[$role]}" 2>/dev/null || true
+        wait "${pid[$role]}" 2>/dev/null || true
+        done_role[$role]=1; failed+=("$role")
+      done
+    fi
+    sleep 0.2
+  done
+}
+
+if [[ $resume == 1 ]]; then
+  k="$(newest_checkpoint)"
+  [[ -n "$k" ]] || { echo "flight.sh: --resume: no step that every role saved in $out/checkpoints" >&2; exit 2; }
+  echo "flight.sh: resuming the flight in $out from step $k" >&2
+  attempt_flags=(--resume-step "$k")
+fi
+restarts=0
+for ((;;)); do
+  fly_once
+  ((status == 0)) && break
+  if (( supervise && restarts < max_restarts )); then
+    restarts=$((restarts + 1))
+    for role in "${roles[@]}"; do
+      [[ -f "$out/$role.log" ]] && mv "$out/$role.log" "$out/$role.attempt$restarts.log"
+    done
+    k="$(newest_checkpoint)"
+    if [[ -n "$k" ]]; then attempt_flags=(--resume-step "$k"); else attempt_flags=(); fi
+    echo "flight.sh: ${failed[0]} failed (logs $out/*.attempt$restarts.log): restart $restarts of" \
+         "$max_restarts from step ${k:-0}" >&2
+    continue
   fi
-  sleep 0.2
+  break
 done
 for role in dynamics autopilot fluid recorder; do
   [[ -s "$out/$role.log" ]] && sed "s/^/[$role] /" "$out/$role.log" >&2

@@ -73,9 +73,14 @@ PY
     fly --domain 127 --external-autopilot --match-timeout 60 --out "$work/external" &
     launcher=$!
     CYCLONEDDS_URI="file://$here/deploy/dds/cyclonedds.xml" \
-      "$FLIGHT_BUILD_DIR/services/autopilot/external_c/external_autopilot" --domain 127 \
-      || { kill "$launcher"; fail "the external autopilot failed"; }
-    wait "$launcher" || fail "the flight with the external autopilot failed"
+      "$FLIGHT_BUILD_DIR/services/autopilot/external_c/external_autopilot" --domain 127 &
+    autopilot=$!
+    # Whichever fails first stops the other, so the test never hangs on a lone autopilot.
+    if ! wait "$launcher"; then
+      kill "$autopilot" 2>/dev/null || true
+      fail "the flight with the external autopilot failed: $(tail -n 3 "$work/external"/*.log)"
+    fi
+    wait "$autopilot" || fail "the external autopilot failed"
     /usr/bin/python3 - "$work/external/summary.json" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))

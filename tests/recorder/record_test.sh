@@ -19,6 +19,64 @@ fly() { "$here/deploy/flight.sh" --no-setup --quiet "$@"; }
 check() { node "$js/check_mcap.js" "$@"; }
 
 case "$1" in
+  supervised_flight_survives_kill_9_of_each_role)
+    # Issue 6: kill -9 each role in turn during a supervised flight; the launcher restarts the
+    # services from the newest complete checkpoint, and the flight's history and recording
+    # equal those of the flight that was never interrupted, every step exactly once.
+    fly --domain 156 --end-time 15 --checkpoint-every 500 --out "$work/ref"
+    fly --domain 156 --end-time 15 --checkpoint-every 500 --supervise --max-restarts 5 --out "$work/sup" \
+        > "$work/sup.out" 2> "$work/sup.err" &
+    launcher=$!
+    pids+=("$launcher")
+    newest() { ls "$work/sup/checkpoints/recorder" 2>/dev/null | sed -n 's/\.json$//p' | sort -n | tail -1 || true; }
+    pattern() {
+      case "$1" in
+        monitor) echo "flight_monitor .*--out $work/sup( |$)" ;;
+        recorder) echo "recorder .*--out $work/sup/flight.mcap" ;;
+        *) echo "$work/sup/$1_stats.json" ;;
+      esac
+    }
+    killed=()
+    for role in fluid dynamics autopilot monitor recorder; do
+      # Wait until the flight has saved a checkpoint beyond the previous restart, then kill.
+      before="$(newest)"; before="${before:-0}"
+      for _ in $(seq 300); do
+        now="$(newest)"
+        [[ -n "$now" ]] && (( now > before )) && break
+        sleep 0.05
+      done
+      victim=$(pgrep -f -- "$(pattern "$role")" | head -1 || true)
+      [[ -n "$victim" ]] || break  # the flight may have ended: checked below
+      kill -9 "$victim"
+      killed+=("$role@$now")
+      # Wait for the launcher to restart the flight (the restarted role has a new pid).
+      for _ in $(seq 200); do
+        again=$(pgrep -f -- "$(pattern "$role")" | head -1 || true)
+        [[ -n "$again" && "$again" != "$victim" ]] && break
+        sleep 0.05
+      done
+    done
+    wait "$launcher" || fail "the supervised flight failed: $(cat "$work/sup.err")"
+    echo "killed (role@newest checkpoint): ${killed[*]}"
+    (( ${#killed[@]} == 5 )) || fail "the flight ended before every role was killed: ${killed[*]}: $(cat "$work/sup.err")"
+    (( $(grep -c "restart .* from step" "$work/sup.err") == 5 )) || fail "expected 5 restarts: $(cat "$work/sup.err")"
+    cmp "$work/ref/history.csv" "$work/sup/history.csv" || fail "the supervised flight's history differs"
+    check "$work/sup/flight.mcap" --series > "$work/sup.json" || fail "the JS reader refused the recording"
+    check "$work/ref/flight.mcap" --series > "$work/ref.json" || fail "the JS reader refused the reference"
+    /usr/bin/python3 - "$work/ref.json" "$work/sup.json" <<'PY'
+import json, sys
+ref, sup = (json.load(open(p)) for p in sys.argv[1:3])
+def check(ok, what):
+    if not ok: sys.exit("FAILED: " + what)
+for topic in ["VehicleState", "RotorCommand", "BodyLoads", "AutopilotStatus", "FluidStatus", "RunInfo"]:
+    a, b = ref["topics"][topic], sup["topics"][topic]
+    check(a["count"] == b["count"], f"{topic}: {b['count']} messages recorded, {a['count']} uninterrupted")
+    check(b["sequences_in_order"], f"{topic}: sequences count up from 0")
+check(ref["vehicle_state_series"] == sup["vehicle_state_series"], "every recorded state equals the uninterrupted flight's, in order")
+print("recording: %d states, each step once, equal to the uninterrupted flight" % sup["topics"]["VehicleState"]["count"])
+PY
+    grep "restart" "$work/sup.err"
+    ;;
   recorded_flight_counts_and_values_match_history)
     fly --domain 150 --end-time 2 --out "$work/f"
     check "$work/f/flight.mcap" --series > "$work/js.json" || fail "the JS reader refused the recording"

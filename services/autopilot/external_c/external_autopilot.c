@@ -184,7 +184,12 @@ int main(int argc, char** argv) {
     check(n, "dds_take");
     if (n == 0) {
       if (interrupted) break;
-      check(dds_waitset_wait(waitset, NULL, 0, DDS_SECS(60)), "dds_waitset_wait");
+      const dds_return_t woken = dds_waitset_wait(waitset, NULL, 0, DDS_SECS(60));
+      check(woken, "dds_waitset_wait");
+      if (woken == 0 && started) { /* before the first state it waits for the flight to start */
+        fprintf(stderr, "external_autopilot: no VehicleState for 60 s after step %llu: the flight is gone\n", steps);
+        return 3;
+      }
       continue;
     }
     if (!info.valid_data) continue;

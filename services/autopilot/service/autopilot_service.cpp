@@ -70,7 +70,13 @@ std::uint64_t run(const service::ServiceOptions& o, bus::Participant& participan
       o.timeouts.match, "autopilot");
 
   service::Stats stats;
-  for (std::uint64_t k = 0;; ++k) {
+  const service::Checkpoints checkpoints(o.checkpoint, "autopilot");
+  if (const auto saved = checkpoints.resume())
+    pilot.restore(service::from_hex<autopilot::AutopilotState>(saved->at("autopilot_state").get<std::string>(),
+                                                               checkpoints.path(checkpoints.first_step())));
+  for (std::uint64_t k = checkpoints.first_step();; ++k) {
+    // Checkpoint k: plan phase, targets and integrators before state k.
+    if (checkpoints.due(k)) checkpoints.save(k, {{"autopilot_state", service::to_hex(pilot.state())}});
     const msg::VehicleState state = state_in.wait_for(k);
     stats.begin_compute();
     autopilot::StateSample sample;

@@ -70,13 +70,26 @@ std::uint64_t run(const service::ServiceOptions& o, bus::Participant& participan
       o.timeouts.match, "dynamics");
 
   service::Stats stats;
+  const service::Checkpoints checkpoints(o.checkpoint, "dynamics");
   dynamics::RigidBodyState state;
-  state.position_m = scenario.initial_position_m;
-  const Eigen::Vector3d no_load = Eigen::Vector3d::Zero();
-  state_out.write(to_message(0, 0.0, state, body.accelerations(state, no_load, no_load), steps == 0));
+  std::uint64_t k = checkpoints.first_step();
+  msg::VehicleState message;
+  if (const auto saved = checkpoints.resume()) {
+    // Checkpoint k: state k as it was about to be published (service/checkpoint.hpp).
+    const auto bytes = service::hex_to_bytes(saved->at("state_cdr").get<std::string>(), checkpoints.path(k));
+    message = cdr::decode<msg::VehicleState>(std::vector<std::uint8_t>(bytes.begin(), bytes.end()));
+    state.position_m = to_vector(message.position);
+    state.velocity_m_s = to_vector(message.velocity);
+    state.orientation = service::to_quaternion(message.orientation);
+    state.angular_velocity_rad_s = to_vector(message.angular_velocity);
+  } else {
+    state.position_m = scenario.initial_position_m;
+    const Eigen::Vector3d no_load = Eigen::Vector3d::Zero();
+    message = to_message(0, 0.0, state, body.accelerations(state, no_load, no_load), steps == 0);
+  }
+  state_out.write(message);
 
-  std::uint64_t k = 0;
-  bool last = steps == 0;
+  bool last = message.last;
   while (!last) {
     const msg::BodyLoads loads = loads_in.wait_for(k);
     bool stop = service::stop_requested();
@@ -94,7 +107,12 @@ std::uint64_t run(const service::ServiceOptions& o, bus::Participant& participan
     stats.end_compute();
     ++k;
     last = k == steps || stop;
-    state_out.write(to_message(k, static_cast<double>(k) * dt, state, acceleration, last));
+    message = to_message(k, static_cast<double>(k) * dt, state, acceleration, last);
+    if (checkpoints.due(k)) {
+      const std::vector<std::uint8_t> bytes = cdr::encode(message);
+      checkpoints.save(k, {{"state_cdr", service::bytes_to_hex(bytes.data(), bytes.size())}});
+    }
+    state_out.write(message);
   }
   // Final handshake: the fluid answers the last state too, so everything has been delivered.
   (void)loads_in.wait_for(k);

@@ -83,7 +83,11 @@ std::uint64_t run(const service::ServiceOptions& o, bus::Participant& participan
 
   service::Stats stats;
   std::vector<double> speeds(vehicle.rotors.size());
-  for (std::uint64_t k = 0;; ++k) {
+  // Checkpoint k: the fidelity's state before step k (none for bemt, which keeps no state).
+  const service::Checkpoints checkpoints(o.checkpoint, "fluid");
+  if (const auto saved = checkpoints.resume()) fidelity->restore(saved->at("fidelity"));
+  for (std::uint64_t k = checkpoints.first_step();; ++k) {
+    if (checkpoints.due(k)) checkpoints.save(k, {{"fidelity", fidelity->save()}});
     const msg::VehicleState state = state_in.wait_for(k);
     const msg::RotorCommand command = command_in.wait_for(k);
     check_rotor_speeds(vehicle, command);

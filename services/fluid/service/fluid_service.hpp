@@ -8,6 +8,8 @@
 #include "fluid/loads.hpp"
 #include "flight/vehicle.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <memory>
 #include <span>
 
@@ -23,6 +25,10 @@ class Fidelity {
   virtual std::uint32_t inner_iterations() const { return 0; }
   virtual double residual_initial() const { return 0.0; }
   virtual double residual_final() const { return 0.0; }
+  // What a checkpoint holds to continue the flow from a step (service/checkpoint.hpp);
+  // a stateless fidelity (bemt) saves nothing.
+  virtual nlohmann::json save() const { return nlohmann::json::object(); }
+  virtual void restore(const nlohmann::json&) {}
 };
 
 std::unique_ptr<Fidelity> make_fidelity(const service::ServiceOptions& options);

@@ -1,6 +1,7 @@
 #include "flight_log.hpp"
 
 #include "flight/frames.hpp"
+#include "flight/json_config.hpp"
 #include "flight/scenario.hpp"
 #include "service/convert.hpp"
 
@@ -24,7 +25,9 @@ void put(std::ofstream& out, double v) {
 
 class Progress {
  public:
-  Progress(bool enabled, std::uint64_t steps) : enabled_(enabled), steps_(steps), tty_(isatty(2)) {}
+  // first: the step this run starts at (a resumed flight's estimate counts only its own steps).
+  Progress(bool enabled, std::uint64_t steps, std::uint64_t first)
+      : enabled_(enabled), steps_(steps), first_(first), tty_(isatty(2)) {}
   void update(const msg::VehicleState& s, const msg::AutopilotStatus& a) {
     if (!enabled_) return;
     const auto now = std::chrono::steady_clock::now();
@@ -32,7 +35,10 @@ class Progress {
     last_ = now;
     const double elapsed = std::chrono::duration<double>(now - start_).count();
     const double done = steps_ ? static_cast<double>(s.step) / static_cast<double>(steps_) : 1.0;
-    const double left = done > 0.0 ? elapsed * (1.0 - done) / done : 0.0;
+    const double done_here = steps_ > first_ ? static_cast<double>(s.step - std::min(s.step, first_)) /
+                                                   static_cast<double>(steps_ - first_)
+                                             : 1.0;
+    const double left = done_here > 0.0 ? elapsed * (1.0 - done_here) / done_here : 0.0;
     const double speed = std::hypot(s.velocity[0], s.velocity[2]) * 3.6;
     std::fprintf(stderr,
                  "%st = %6.2f s  step %llu/%llu  %3.0f%%  elapsed %.0f s  left ~%.0f s  |  "
@@ -45,6 +51,7 @@ class Progress {
  private:
   bool enabled_;
   std::uint64_t steps_;
+  std::uint64_t first_;
   bool tty_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point last_{};
@@ -63,6 +70,24 @@ HistoryWriter::HistoryWriter(const std::string& path)
   out_ << ",fx_N,fy_N,fz_N,tx_Nm,ty_Nm,tz_Nm";
   for (int i = 0; i < 8; ++i) out_ << ",thrust" << i << "_N";
   out_ << "\n";
+}
+
+HistoryWriter::HistoryWriter(const std::string& path, std::uint64_t bytes)
+    : path_(path), temp_path_(path + ".partial") {
+  std::error_code error;
+  const auto size = std::filesystem::file_size(temp_path_, error);
+  if (error || size < bytes)
+    throw ConfigError(temp_path_ + ": the history to resume has " + (error ? "gone" : std::to_string(size) + " bytes") +
+                      ", the checkpoint expects at least " + std::to_string(bytes));
+  std::filesystem::resize_file(temp_path_, bytes);
+  out_.open(temp_path_, std::ios::app);
+  if (!out_) throw std::runtime_error("cannot append to " + temp_path_);
+}
+
+std::uint64_t HistoryWriter::flush() {
+  out_.flush();
+  if (!out_) throw std::runtime_error("cannot write " + temp_path_);
+  return static_cast<std::uint64_t>(out_.tellp());
 }
 
 void HistoryWriter::write(const msg::VehicleState& s, const msg::RotorCommand& c,
@@ -154,13 +179,32 @@ analysis::FlightSummary run(const MonitorOptions& o, bus::Participant& participa
     throw bus::LockstepError("the dynamics role published no RunInfo");
   const msg::RunInfo info = *info_in.take();
 
-  HistoryWriter history(o.out_dir + "/history.csv");
-  Progress progress(o.progress, info.step_count);
+  // Checkpoint k: the history's rows before step k and what the summary is made from.
+  const service::Checkpoints checkpoints(o.service.checkpoint, "monitor");
+  const auto saved = checkpoints.resume();
+  HistoryWriter history = saved ? HistoryWriter(o.out_dir + "/history.csv", saved->at("history_bytes").get<std::uint64_t>())
+                                : HistoryWriter(o.out_dir + "/history.csv");
   std::vector<analysis::TrajectorySample> trajectory;
-  const auto wall_start = std::chrono::steady_clock::now();
   double fluid_compute_s = 0.0;
-  std::uint64_t k = 0;
+  double earlier_wall_s = 0.0;  // [s] of the flight before the resumed part
+  if (saved) {
+    const std::string where = checkpoints.path(checkpoints.first_step());
+    trajectory = service::vector_from_hex<analysis::TrajectorySample>(saved->at("trajectory").get<std::string>(), where);
+    fluid_compute_s = saved->at("fluid_compute_s").get<double>();
+    earlier_wall_s = saved->at("wall_s").get<double>();
+  }
+  Progress progress(o.progress, info.step_count, checkpoints.first_step());
+  const auto wall_start = std::chrono::steady_clock::now();
+  const auto wall_so_far = [&] {
+    return earlier_wall_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  };
+  std::uint64_t k = checkpoints.first_step();
   for (;; ++k) {
+    if (checkpoints.due(k))
+      checkpoints.save(k, {{"history_bytes", history.flush()},
+                           {"trajectory", service::vector_to_hex(trajectory)},
+                           {"fluid_compute_s", fluid_compute_s},
+                           {"wall_s", wall_so_far()}});
     const msg::VehicleState state = state_in.wait_for(k);
     const msg::RotorCommand command = command_in.wait_for(k);
     const msg::AutopilotStatus status = o.autopilot_status
@@ -174,7 +218,7 @@ analysis::FlightSummary run(const MonitorOptions& o, bus::Participant& participa
     if (state.last) break;
   }
   history.close();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double wall = wall_so_far();
 
   analysis::SummaryInputs inputs;
   inputs.target_speed_m_s = scenario.plan.target_speed_m_s;

@@ -25,6 +25,11 @@ struct MonitorOptions {
 class HistoryWriter {
  public:
   explicit HistoryWriter(const std::string& path);
+  // Continues the unfinished history of a flight resumed from a checkpoint: keeps the first
+  // `bytes` of PATH.partial (the header and the rows before the checkpoint's step).
+  HistoryWriter(const std::string& path, std::uint64_t bytes);
+  // Bytes written so far, all of them handed to the operating system (kill -9 keeps them).
+  std::uint64_t flush();
   void write(const msg::VehicleState& state, const msg::RotorCommand& command,
              const msg::AutopilotStatus& status, const msg::BodyLoads& loads);
   void close();

@@ -2,6 +2,9 @@
 
 #include "topics_mcap.hpp"
 
+#include "flight/json_config.hpp"
+#include "mcap/reader.hpp"
+
 #include <algorithm>
 #include <filesystem>
 #include <memory>
@@ -40,6 +43,36 @@ struct Subscription {
 
 bool is_topic(const Subscription& s, std::string_view name) { return s.layout.topic.topic_name == name; }
 
+// A flight resumed at step k: the recording so far (old_path, salvaged if a kill cut it) is copied into the new file up to step k - 1, with the one-off messages
+// (RunInfo, FlightControl); the resumed services send steps k onward and RunInfo again, which
+// is then not recorded twice. Returns the copied RunInfo's bytes.
+std::vector<std::uint8_t> copy_recording_before(const std::string& old_path, std::uint64_t k,
+                                                std::vector<Subscription>& subscriptions, mcap::Writer& file,
+                                                RecordResult& result) {
+  const mcap::Salvage old = mcap::salvage_bytes(mcap::read_whole_file(old_path));
+  std::vector<std::uint8_t> run_info;
+  for (const mcap::Message& m : old.recording.messages) {
+    const mcap::Channel* channel = old.recording.channel(m.channel_id);
+    const auto to = std::find_if(subscriptions.begin(), subscriptions.end(),
+                                 [&](const Subscription& s) { return channel && is_topic(s, channel->topic); });
+    if (to == subscriptions.end()) continue;
+    const auto step = step_of(to->layout.topic.type_name, m.data);
+    if (step && *step >= k) continue;
+    if (is_topic(*to, TopicTraits<msg::RunInfo>::topic_name)) run_info = m.data;
+    mcap::Message copy = m;
+    copy.channel_id = to->layout.channel.id;
+    copy.sequence = to->next_sequence++;
+    file.write(copy);
+    ++result.counts[to->layout.channel.topic];
+  }
+  const std::uint64_t states = result.counts[std::string(TopicTraits<msg::VehicleState>::topic_name)];
+  if (states != k)
+    throw ConfigError(old_path + ": the recording to resume holds " + std::to_string(states) +
+                      " states before step " + std::to_string(k) + ", not " + std::to_string(k) +
+                      (old.why_stopped.empty() ? "" : " (" + old.why_stopped + ")"));
+  return run_info;
+}
+
 }  // namespace
 
 RecordResult run(const RecorderOptions& o, bus::Participant& participant) {
@@ -56,15 +89,30 @@ RecordResult run(const RecorderOptions& o, bus::Participant& participant) {
   });
   if (states_at == subscriptions.end()) throw std::logic_error("the IDL has no VehicleState topic");
   Subscription& states = *states_at;  // the topic that paces the flight
-  mcap::Writer file(o.out_path, o.mcap);
+  // Resuming: the new file is built beside the old one and replaces it once it holds the
+  // copied steps, so a crash while copying leaves the old recording as it was.
+  const bool resuming = o.service.checkpoint.resume_step.has_value();
+  if (resuming && !std::filesystem::exists(o.out_path)) throw ConfigError(o.out_path + ": no recording to resume");
+  mcap::Writer file(resuming ? o.out_path + ".resuming" : o.out_path, o.mcap);
   for (const auto& schema : flight_schemas()) file.add_schema(schema);
   for (const auto& s : subscriptions) file.add_channel(s.layout.channel);
   file.flush_chunk();  // header, schemas and channels on disk before the first message
 
   RecordResult result;
   for (const auto& s : subscriptions) result.counts[s.layout.channel.topic] = 0;
+  // Checkpoint k: every message of the steps before k is on disk (service/checkpoint.hpp).
+  const service::Checkpoints checkpoints(o.service.checkpoint, "recorder");
+  std::vector<std::uint8_t> recorded_run_info;
+  if (checkpoints.resume()) {
+    recorded_run_info = copy_recording_before(o.out_path, checkpoints.first_step(), subscriptions, file, result);
+    file.flush_chunk();
+    std::filesystem::rename(o.out_path + ".resuming", o.out_path);  // the open file goes on
+  }
+  std::map<std::string, std::uint64_t> next_step;  // per step topic that has begun: the step it waits for
+  std::uint64_t next_checkpoint = checkpoints.first_step() + 1;
+  while (!checkpoints.due(next_checkpoint) && o.service.checkpoint.every > 0) ++next_checkpoint;
   FlightEnd end(std::chrono::milliseconds(static_cast<long>(o.grace_s * 1000)));
-  bool signalled = false, dynamics_left = false;
+  bool signalled = false, dynamics_left = false, pacer_seen = false;
   const auto started = FlightEnd::clock::now();
   bus::Sample sample;
   mcap::Message message;
@@ -74,6 +122,8 @@ RecordResult run(const RecorderOptions& o, bus::Participant& participant) {
     for (Subscription& s : subscriptions) {
       while (s.reader->take(sample)) {
         took = true;
+        if (is_topic(s, TopicTraits<msg::RunInfo>::topic_name) && sample.bytes == recorded_run_info) continue;
+        if (const auto step = step_of(s.layout.topic.type_name, sample.bytes)) next_step[s.layout.channel.topic] = *step + 1;
         message.channel_id = s.layout.channel.id;
         message.sequence = s.next_sequence++;
         message.log_time = static_cast<std::uint64_t>(sample.receive_time_ns);
@@ -92,6 +142,14 @@ RecordResult run(const RecorderOptions& o, bus::Participant& participant) {
         }
       }
     }
+    // Save checkpoints once every step topic that has begun is past them (a topic nobody
+    // publishes, e.g. AutopilotStatus of an external autopilot, does not hold them up).
+    while (o.service.checkpoint.every > 0 && !next_step.empty() &&
+           std::all_of(next_step.begin(), next_step.end(), [&](const auto& t) { return t.second >= next_checkpoint; })) {
+      file.flush_chunk();
+      checkpoints.save(next_checkpoint, {{"counts", result.counts}});
+      next_checkpoint += o.service.checkpoint.every;
+    }
     if (!signalled && service::stop_requested()) {
       signalled = true;
       end.on_stop_request(now);
@@ -100,7 +158,9 @@ RecordResult run(const RecorderOptions& o, bus::Participant& participant) {
     if (end.complete(result.counts, now)) break;
     if (took) continue;
     // Nothing new: is there still a flight to wait for?
-    const bool flying = result.counts[states.layout.channel.topic] > 0;
+    // Flying once dynamics was matched in this run (a resumed recording starts with states).
+    pacer_seen = pacer_seen || states.reader->matched_writers() > 0;
+    const bool flying = pacer_seen && result.counts[states.layout.channel.topic] > 0;
     if (!flying && now - started > o.service.timeouts.match) {
       file.close();
       throw bus::LockstepError("no flight to record: no VehicleState within " +

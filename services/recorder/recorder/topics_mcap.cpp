@@ -1,6 +1,48 @@
 #include "topics_mcap.hpp"
 
+#include <tuple>
+#include <utility>
+
 namespace flight::recorder {
+namespace {
+
+// Every topic type of the IDL; the static_assert below keeps it in step with all_topics.
+using TopicTypes = std::tuple<msg::VehicleState, msg::RotorCommand, msg::BodyLoads, msg::AutopilotStatus,
+                              msg::FluidStatus, msg::RunInfo, msg::FlightControl>;
+
+template <std::size_t... I>
+constexpr bool same_as_idl(std::index_sequence<I...>) {
+  return std::tuple_size_v<TopicTypes> == all_topics.size() &&
+         ((TopicTraits<std::tuple_element_t<I, TopicTypes>>::topic_name == all_topics[I].topic_name) && ...);
+}
+static_assert(same_as_idl(std::make_index_sequence<std::tuple_size_v<TopicTypes>>{}),
+              "TopicTypes must list the topics of idl/flight.idl in order");
+
+// Decodes the message if its type is type_name and has the field that get reads.
+template <class Field, class Get>
+std::optional<Field> field_of(std::string_view type_name, std::span<const std::uint8_t> bytes, Get get) {
+  std::optional<Field> field;
+  [&]<std::size_t... I>(std::index_sequence<I...>) {
+    (([&] {
+       using T = std::tuple_element_t<I, TopicTypes>;
+       if constexpr (std::is_invocable_v<Get, const T&>)
+         if (TopicTraits<T>::type_name == type_name)
+           field = get(cdr::decode<T>(std::vector<std::uint8_t>(bytes.begin(), bytes.end())));
+     }()),
+     ...);
+  }(std::make_index_sequence<std::tuple_size_v<TopicTypes>>{});
+  return field;
+}
+
+}  // namespace
+
+std::optional<double> simulation_time(std::string_view type_name, std::span<const std::uint8_t> bytes) {
+  return field_of<double>(type_name, bytes, [](const auto& m) -> decltype(m.time) { return m.time; });
+}
+
+std::optional<std::uint64_t> step_of(std::string_view type_name, std::span<const std::uint8_t> bytes) {
+  return field_of<std::uint64_t>(type_name, bytes, [](const auto& m) -> decltype(m.step) { return m.step; });
+}
 
 bus::QosProfile profile_of(std::string_view topic_name) {
   return topic_name == TopicTraits<msg::RunInfo>::topic_name ? bus::QosProfile::latched

@@ -6,7 +6,9 @@
 #include "bus/bus.hpp"
 #include "mcap/records.hpp"
 
+#include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -28,5 +30,10 @@ std::vector<TopicChannel> flight_channels();
 
 // The topic of the IDL with this name (its type and size), if any.
 std::optional<TopicDescription> find_topic(std::string_view topic_name);
+
+// The `time` [s] and `step` of an encoded message of the IDL type type_name ("flight::VehicleState"),
+// for types that have them (RunInfo has neither).
+std::optional<double> simulation_time(std::string_view type_name, std::span<const std::uint8_t> bytes);
+std::optional<std::uint64_t> step_of(std::string_view type_name, std::span<const std::uint8_t> bytes);
 
 }  // namespace flight::recorder

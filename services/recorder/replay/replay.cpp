@@ -11,27 +11,6 @@
 namespace flight::replay {
 namespace {
 
-// Every topic type of the IDL; the static_assert below keeps it in step with all_topics.
-using TopicTypes = std::tuple<msg::VehicleState, msg::RotorCommand, msg::BodyLoads, msg::AutopilotStatus,
-                              msg::FluidStatus, msg::RunInfo, msg::FlightControl>;
-
-template <std::size_t... I>
-constexpr bool same_as_idl(std::index_sequence<I...>) {
-  return std::tuple_size_v<TopicTypes> == all_topics.size() &&
-         ((TopicTraits<std::tuple_element_t<I, TopicTypes>>::topic_name == all_topics[I].topic_name) && ...);
-}
-static_assert(same_as_idl(std::make_index_sequence<std::tuple_size_v<TopicTypes>>{}),
-              "replay's TopicTypes must list the topics of idl/flight.idl in order");
-
-template <class T>
-std::optional<double> time_of(std::span<const std::uint8_t> bytes) {
-  if constexpr (requires(T m) { m.time; }) {
-    return cdr::decode<T>(std::vector<std::uint8_t>(bytes.begin(), bytes.end())).time;
-  } else {
-    return std::nullopt;
-  }
-}
-
 struct Publisher {
   std::unique_ptr<bus::RawWriter> writer;
   bus::QosProfile profile = bus::QosProfile::step_stream;
@@ -84,17 +63,6 @@ class Progress {
 
 }  // namespace
 
-std::optional<double> simulation_time(std::string_view type_name, std::span<const std::uint8_t> bytes) {
-  std::optional<double> time;
-  [&]<std::size_t... I>(std::index_sequence<I...>) {
-    ((TopicTraits<std::tuple_element_t<I, TopicTypes>>::type_name == type_name
-          ? (void)(time = time_of<std::tuple_element_t<I, TopicTypes>>(bytes))
-          : void()),
-     ...);
-  }(std::make_index_sequence<std::tuple_size_v<TopicTypes>>{});
-  return time;
-}
-
 std::vector<std::size_t> select_messages(const mcap::Recording& r, const ReplayOptions& o) {
   for (const auto& topic : o.topics)
     if (std::none_of(r.channels.begin(), r.channels.end(), [&](const mcap::Channel& c) { return c.topic == topic; }))
@@ -106,7 +74,7 @@ std::vector<std::size_t> select_messages(const mcap::Recording& r, const ReplayO
     const mcap::Channel& channel = *r.channel(m.channel_id);
     if (!o.topics.empty() && !o.topics.count(channel.topic)) continue;
     const mcap::Schema* schema = r.schema(channel.schema_id);
-    const auto time = schema ? simulation_time(schema->name, m.data) : std::nullopt;
+    const auto time = schema ? recorder::simulation_time(schema->name, m.data) : std::nullopt;
     if (time) current_time = *time;
     const bool configuration = recorder::profile_of(channel.topic) == bus::QosProfile::latched && !time;
     if (configuration || (current_time >= o.start_s && current_time <= o.end_s)) selected.push_back(i);
@@ -144,7 +112,7 @@ std::uint64_t run(const ReplayOptions& o, bus::Participant& participant) {
       ++written;
       if (++p.unacknowledged >= acknowledge_every) wait_for_acknowledgments(publishers);
       const mcap::Schema* schema = r.schema(r.channel(m.channel_id)->schema_id);
-      if (auto t = schema ? simulation_time(schema->name, m.data) : std::nullopt) sim_time = *t;
+      if (auto t = schema ? recorder::simulation_time(schema->name, m.data) : std::nullopt) sim_time = *t;
       progress.update(n + 1, selected.size(), sim_time, n + 1 == selected.size());
     }
   } while (o.loop && !service::stop_requested());

@@ -63,6 +63,12 @@ void add_service_flags(CLI::App& app, ServiceOptions& o) {
          "microseconds to poll for a step's input before blocking (default 0)")
       ->check(CLI::Range(0, 100000));
   app.add_option("--stats", o.stats_path, "write this service's wall-clock statistics (JSON) here");
+  app.add_option("--checkpoint-dir", o.checkpoint.dir, "folder of the flight's checkpoints (one subfolder per role)");
+  app.add_option("--checkpoint-every", o.checkpoint.every, "save a checkpoint every this many steps (0 = never)")
+      ->capture_default_str();
+  app.add_option_function<std::uint64_t>(
+      "--resume-step", [&o](std::uint64_t k) { o.checkpoint.resume_step = k; },
+      "continue the flight from this step's checkpoint (flight.sh --resume picks the newest complete one)");
 }
 
 int run(const std::string& role, const std::function<void()>& body) {

@@ -5,6 +5,7 @@
 
 #include "bus/bus.hpp"
 #include "bus/lockstep.hpp"
+#include "service/checkpoint.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -26,6 +27,7 @@ struct ServiceOptions {
   int observers = 0;               // extra subscribers (the recorder) every writer waits for
   bus::RoleTimeouts timeouts;
   std::string stats_path;          // where to write this service's statistics JSON ("" = none)
+  CheckpointOptions checkpoint;    // service/checkpoint.hpp
 };
 
 // Adds the shared flags; defaults come from the environment and the project's files.
