@@ -51,6 +51,7 @@ Flags parse(int argc, char** argv) {
   }
   return flags;
 }
+
 // Tries a writer and a reader on every topic and prints which the permissions allowed.
 void probe_every_topic(flight::bus::Participant& participant) {
   using namespace flight;
