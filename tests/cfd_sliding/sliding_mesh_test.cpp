@@ -7,6 +7,7 @@
 #include "cfd/solver.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -269,6 +270,28 @@ TEST(SlidingMesh, ClosedBoxWithAnArmEndConservesMassWithZonesSpinning) {
   const auto after = totals(solver, sliding.mesh());
   EXPECT_GT(sliding.diagnostics().wall_remainders, 3u);
   EXPECT_NEAR(after[0], before[0], 1e-13 * before[0]) << "mass";
+}
+
+// The pieces' fluxes are computed in parallel and gathered per cell in piece order, so the
+// result does not depend on the number of threads, bit for bit.
+TEST(SlidingMesh, ResultsAreTheSameBitForBitForOneAndTwoThreads) {
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    SlidingMesh sliding(rotor_box(BoundaryKind::far_field), spinning_zones());
+    Solver solver(sliding, fixed_inner_iterations(3));
+    solver.set_free_stream(free_stream(0.3, Vec3::UnitX()));
+    solver.set_state([](const Vec3& x) {
+      return Primitive{1.0 + 0.2 * std::exp(-4.0 * x.squaredNorm()), 0.3, 0.0, 0.0, 1.0 / heat_capacity_ratio};
+    });
+    for (int step = 0; step < 4; ++step) solver.step(0.05);
+    return solver.conserved();
+  };
+  const std::vector<Conserved> one = run(1);
+  const std::vector<Conserved> two = run(2);
+  ASSERT_EQ(one.size(), two.size());
+  std::size_t different = 0;
+  for (std::size_t c = 0; c < one.size(); ++c) different += one[c] == two[c] ? 0 : 1;
+  EXPECT_EQ(different, 0u);
 }
 
 // A smooth density blob at constant pressure, advected by a uniform stream through rotor_2's

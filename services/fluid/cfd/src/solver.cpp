@@ -77,8 +77,10 @@ Solver::Solver(const Mesh& mesh, const SolverConfig& config, SlidingMesh* slidin
     }
   }
   interface_cell_slot_.assign(cells, -1);
+  interface_slot_of_face_.assign(faces, -1);
   for (Index f = mesh.interior_face_count; f < faces; ++f) {
     if (!sliding_->is_interface_face(f)) continue;
+    interface_slot_of_face_[f] = static_cast<Index>(interface_faces_.size());
     interface_faces_.push_back(f);
     const Index owner = mesh.face_owner[f];
     if (interface_cell_slot_[owner] < 0) {
@@ -121,8 +123,6 @@ void Solver::refresh_sliding_geometry() {
   cell_piece_sign_.resize(cell_piece_.size());
   std::vector<Index> fill(cell_piece_offset_.begin(), cell_piece_offset_.end() - 1);
   std::vector<std::vector<std::pair<Index, double>>> across(interface_faces_.size());
-  std::vector<Index> slot_of_face(static_cast<std::size_t>(mesh_.face_count()), -1);
-  for (std::size_t i = 0; i < interface_faces_.size(); ++i) slot_of_face[interface_faces_[i]] = static_cast<Index>(i);
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     const OverlapPiece& p = pieces[k];
     Index e = fill[p.cell_a]++;
@@ -133,8 +133,8 @@ void Solver::refresh_sliding_geometry() {
     cell_piece_[e] = static_cast<Index>(k);
     cell_piece_sign_[e] = -1.0;
     if (p.overlap_area > 0.0) {
-      across[static_cast<std::size_t>(slot_of_face[p.face_a])].emplace_back(p.cell_b, p.overlap_area);
-      across[static_cast<std::size_t>(slot_of_face[p.face_b])].emplace_back(p.cell_a, p.overlap_area);
+      across[static_cast<std::size_t>(interface_slot_of_face_[p.face_a])].emplace_back(p.cell_b, p.overlap_area);
+      across[static_cast<std::size_t>(interface_slot_of_face_[p.face_b])].emplace_back(p.cell_a, p.overlap_area);
     }
   }
   across_offset_.assign(1, 0);
@@ -159,8 +159,6 @@ void Solver::recompute_interface_least_squares() {
   // mean of the cells across (value and centroid), so a linear field is fitted exactly across
   // the interface as inside a zone. A face with nothing across (a gap in the interface) takes
   // the cell's own value at the mirror point, as a wall would.
-  std::vector<Index> slot_of_face(static_cast<std::size_t>(mesh_.face_count()), -1);
-  for (std::size_t i = 0; i < interface_faces_.size(); ++i) slot_of_face[interface_faces_[i]] = static_cast<Index>(i);
   for (const Index c : interface_cells_) {
     const Index begin = stencil_.offset[c], end = stencil_.offset[c + 1];
     std::vector<Vec3> offset(static_cast<std::size_t>(end - begin));
@@ -171,7 +169,7 @@ void Solver::recompute_interface_least_squares() {
       Vec3 d;
       if (other >= 0) {
         d = mesh_.cell_centroid[other] - mesh_.cell_centroid[c];
-      } else if (const Index slot = slot_of_face[f]; slot >= 0 && across_offset_[slot + 1] > across_offset_[slot]) {
+      } else if (const Index slot = interface_slot_of_face_[f]; slot >= 0 && across_offset_[slot + 1] > across_offset_[slot]) {
         Vec3 mean = Vec3::Zero();
         for (Index k = across_offset_[slot]; k < across_offset_[slot + 1]; ++k)
           mean += across_weight_[k] * mesh_.cell_centroid[across_cell_[k]];
@@ -463,7 +461,11 @@ std::size_t Solver::bytes_allocated() const {
          bytes_of(geometry_.boundary_kind) + bytes_of(grid_speed_normal_) + bytes_of(inverse_volume_) +
          bytes_of(q_) + bytes_of(q_stage0_) + bytes_of(q_n_) + bytes_of(q_nm1_) + bytes_of(w_) +
          bytes_of(boundary_w_) + bytes_of(entry_state_) + bytes_of(face_flux_) + bytes_of(face_wave_area_) +
-         bytes_of(dtau_) + bytes_of(block_sum_);
+         bytes_of(dtau_) + bytes_of(block_sum_) + bytes_of(unrotated_to_face_) + bytes_of(unrotated_weight_) +
+         bytes_of(interface_faces_) + bytes_of(interface_slot_of_face_) + bytes_of(across_offset_) +
+         bytes_of(across_cell_) + bytes_of(across_weight_) + bytes_of(interface_cells_) +
+         bytes_of(interface_cell_slot_) + bytes_of(interface_gradient_) + bytes_of(cell_piece_offset_) +
+         bytes_of(cell_piece_) + bytes_of(cell_piece_sign_) + bytes_of(piece_flux_) + bytes_of(piece_wave_area_);
 }
 
 }  // namespace cfd

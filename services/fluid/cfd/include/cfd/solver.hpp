@@ -149,6 +149,7 @@ class Solver {
   bool sliding_geometry_stale_ = false;  // the motion changed since the last refresh
   std::vector<Vec3> unrotated_to_face_, unrotated_weight_;  // stencil vectors at zero angles
   std::vector<Index> interface_faces_;         // boundary faces of interface patches
+  std::vector<Index> interface_slot_of_face_;  // per face: index in interface_faces_, -1 if none
   std::vector<Index> across_offset_;           // CSR per interface face: cells across, overlap weights
   std::vector<Index> across_cell_;
   std::vector<double> across_weight_;
