@@ -43,7 +43,7 @@ struct Setup {
 // The vehicle's zone files; each rotor turns by about 0.05 rad per unit time, alternating
 // senses (the speeds do not change the cost).
 Setup vehicle_setup(const std::string& dir, const std::string& vehicle_path, const std::string& preset_name) {
-  const flight::Vehicle vehicle = flight::load_vehicle(vehicle_path);
+  const flight::Vehicle vehicle = flight::load_vehicle(vehicle_path, flight::RotorCountRule::one_to_eight);
   const cfd::MeshPreset preset = cfd::mesh_preset(preset_name);
   std::vector<std::string> paths;
   for (const std::string& zone : cfd::zone_names(vehicle)) paths.push_back(dir + "/" + zone + ".msh");

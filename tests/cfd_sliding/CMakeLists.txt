@@ -3,7 +3,8 @@
 # interfaces, and the overlap pieces tiling the interface faces.
 add_executable(cfd_sliding_tests sliding_mesh_test.cpp)
 target_link_libraries(cfd_sliding_tests PRIVATE fluid_cfd GTest::gtest_main)
-target_compile_definitions(cfd_sliding_tests PRIVATE CFD_SLIDING_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(cfd_sliding_tests PRIVATE CFD_SLIDING_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  CFD_SLIDING_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}" FLIGHT_VEHICLES_DIR="${CMAKE_SOURCE_DIR}/vehicles")
 flight_warnings(cfd_sliding_tests)
 # Gmsh keeps global state: one test process at a time meshes (each test is its own process).
 gtest_discover_tests(cfd_sliding_tests DISCOVERY_TIMEOUT 60

@@ -5,12 +5,15 @@
 #include "cfd/mesh_builder.hpp"
 #include "cfd/sliding_interface.hpp"
 #include "cfd/solver.hpp"
+#include "cfd/vehicle_geometry.hpp"
+#include "flight/vehicle.hpp"
 
 #include <gtest/gtest.h>
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -473,6 +476,44 @@ TEST(SlidingMesh, ZoneFilesJoinIntoOneMultiZoneMesh) {
   std::vector<double> speed(static_cast<std::size_t>(joined.face_count()));
   sliding.update_interfaces(Vec3::Zero(), Vec3::Zero(), speed);
   EXPECT_LT(sliding.diagnostics().closure_defect, 1e-12);
+}
+
+// The real thing on a small scale: flight_mesh's zone files of the isolated rotor (coarse
+// preset: the rotor zone with its blades and hub column, and the zone around it up to the far
+// field, each meshed on its own, so nothing conforms), read with read_zone_files. With the
+// zone turned to a non-conforming angle the fluid at rest stays at rest (the blades at rest
+// too, so only an interface that did not close could move it), and with the rotor spinning
+// the interfaces still close to round-off.
+TEST(SlidingMesh, FlightMeshZoneFilesOfTheIsolatedRotorCloseAtAnyAngle) {
+  const flight::Vehicle vehicle =
+      flight::load_vehicle(FLIGHT_VEHICLES_DIR "/isolated_rotor.json", flight::RotorCountRule::one_to_eight);
+  const MeshPreset preset = mesh_preset("coarse");
+  const std::string dir = CFD_SLIDING_WORK_DIR "/isolated_rotor_coarse";
+  std::filesystem::create_directories(dir);
+  std::vector<std::string> paths;
+  for (const std::string& zone : zone_names(vehicle)) {
+    paths.push_back(dir + "/" + zone + ".msh");
+    mesh_zone(vehicle, preset, zone, paths.back());
+  }
+  const RotorZone rotor = rotor_zones(vehicle, preset.geometry).at(0);
+  SlidingMesh sliding(read_zone_files(paths, vehicle_patch_kinds(vehicle)),
+                      {{"rotor_0", rotor.hub_m, rotor.axis, 0.0, RotationSense::counter_clockwise}});
+  Solver solver(sliding, fixed_inner_iterations(5));
+  const std::vector<double> turned{0.37};
+  sliding.set_angles(turned);
+  solver.refresh_sliding_geometry();
+  for (int step = 0; step < 5; ++step) solver.step(0.05);
+  const InterfaceDiagnostics& d = sliding.diagnostics();
+  std::cout << "isolated rotor: cells " << sliding.mesh().cell_count() << ", pieces " << d.pieces << ", closure defect "
+            << d.closure_defect << ", max deviation " << max_deviation(solver, sliding.mesh(), fluid_at_rest()) << "\n";
+  EXPECT_GT(d.pieces, 1000u);
+  EXPECT_LT(d.closure_defect, 1e-12);
+  EXPECT_LT(max_deviation(solver, sliding.mesh(), fluid_at_rest()), 1e-12);
+  sliding.set_angular_speed(0, 3.0);
+  for (int step = 0; step < 3; ++step) {
+    solver.step(0.05);
+    EXPECT_LT(sliding.diagnostics().closure_defect, 1e-12);
+  }
 }
 
 }  // namespace
