@@ -770,9 +770,36 @@ void SlidingMesh::update_interfaces(const Vec3& velocity, const Vec3& angular_ve
       const auto [it, added] = component_of_rotating_zone.try_emplace(z, c);
       if (!added) groups.unite(c, it->second);
     }
+  // Only components whose demands do not add up to zero need links (where the two sides
+  // conform, every face pair is a component of its own that closes by itself).
+  std::vector<char> inconsistent(roots.size(), 0);
+  for (std::size_t c = 0; c < roots.size(); ++c) {
+    Demand sum = Demand::Zero(), size = Demand::Zero();
+    for (const Index i : members[roots[c]]) {
+      sum += demand[static_cast<std::size_t>(i)];
+      size += demand[static_cast<std::size_t>(i)].cwiseAbs();
+    }
+    for (int k = 0; k < 4; ++k) inconsistent[c] = inconsistent[c] || std::abs(sum[k]) > 1e-11 * size[k];
+  }
   const double link_weight = real_pieces > 0 ? mean_face_area : 1.0;
   std::map<std::size_t, std::vector<std::size_t>> group_members;
-  for (std::size_t c = 0; c < roots.size(); ++c) group_members[groups.find(c)].push_back(c);
+  for (std::size_t c = 0; c < roots.size(); ++c)
+    if (inconsistent[c]) group_members[groups.find(c)].push_back(c);
+  // A group with one inconsistent component links it to its nearest consistent neighbour.
+  for (auto& [group, list] : group_members) {
+    if (list.size() != 1) continue;
+    double nearest = std::numeric_limits<double>::infinity();
+    std::size_t partner = list.front();
+    for (std::size_t c = 0; c < roots.size(); ++c) {
+      if (c == list.front() || groups.find(c) != group) continue;
+      const NearPair pair = near_pair(mesh_, face_of_node, zone_of_node, members[roots[list.front()]], members[roots[c]]);
+      if (pair.distance < nearest) {
+        nearest = pair.distance;
+        partner = c;
+      }
+    }
+    if (partner != list.front()) list.push_back(partner);
+  }
   for (const auto& [group, list] : group_members) {
     for (std::size_t j = 1; j < list.size(); ++j) {
       NearPair best;
