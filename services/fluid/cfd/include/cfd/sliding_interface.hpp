@@ -53,9 +53,13 @@
 // component) and consistent when each component's demands sum to zero, which holds when its
 // faces make closed surfaces on both sides: all the interfaces around a rotor zone together.
 // A disc and the cylinder of one interface only touch at the rim, so the components of one
-// group (the surfaces that bound one set of rotating zones) are joined by a "rim link", a
-// zero-area piece between the nearest faces of the two components across the interface,
-// that carries only the tiny mismatch of the two rims. Why a least-squares correction and not
+// group (the surfaces that bound one set of rotating zones) whose demands do not sum to zero
+// on their own are joined by "rim links": zero-area pieces between nearly the nearest faces
+// of two components across the interface, which carry only the small mismatch of the two
+// sides' rims (one link per joined component; on the coarse sd03 mesh 4 links in all). Where
+// the sides conform, every face pair closes on its own area and needs no link, but spinning
+// zones still link their pairs for the grid flux (a facet of the cylinder sweeps volume, the
+// fixed facet over it does not). Why a least-squares correction and not
 // an exact elimination along a spanning tree: the tree would pile the whole mismatch onto a
 // few pieces; the Laplacian spreads it smoothly and in proportion to the piece sizes, and the
 // correction vanishes where the faces conform (then g_p = S_f = -S_h exactly).
