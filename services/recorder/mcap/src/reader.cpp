@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <memory>
 
 namespace flight::mcap {
 namespace {
@@ -142,6 +143,31 @@ Statistics parse_statistics(const RawRecord& r) {
   return s;
 }
 
+// Decompresses in steps, so that the records grow only as zstd really produces them: a frame
+// header may claim any content size (ZSTD_decompressBound trusts it), and a 96-byte file whose
+// chunk and frame both claim 1 GiB made the reader allocate and zero 1 GiB, twice, before zstd
+// found the frame empty (found reviewing the reader for fuzz/mcap_fuzz.cpp: 25 s and 1.2 GB RSS on that
+// one input). Memory now follows the real output.
+std::vector<std::uint8_t> decompress_zstd(Cursor& c, std::span<const std::uint8_t> compressed, std::uint64_t size) {
+  std::unique_ptr<ZSTD_DCtx, decltype(&ZSTD_freeDCtx)> context(ZSTD_createDCtx(), ZSTD_freeDCtx);
+  if (!context) c.fail("zstd: cannot create a decompression context");
+  std::vector<std::uint8_t> out, step(ZSTD_DStreamOutSize());
+  ZSTD_inBuffer input{compressed.data(), compressed.size(), 0};
+  std::size_t frame_open = 1;  // 0 once the last frame is decoded and flushed
+  while (input.pos < input.size || frame_open != 0) {
+    ZSTD_outBuffer output{step.data(), step.size(), 0};
+    const std::size_t consumed_before = input.pos;
+    frame_open = ZSTD_decompressStream(context.get(), &output, &input);
+    if (ZSTD_isError(frame_open)) c.fail(std::string("zstd: ") + ZSTD_getErrorName(frame_open));
+    if (out.size() + output.pos > size) c.fail("decompresses to more than the " + std::to_string(size) + " bytes the chunk says");
+    out.insert(out.end(), step.begin(), step.begin() + static_cast<std::ptrdiff_t>(output.pos));
+    if (output.pos == 0 && input.pos == consumed_before) c.fail("the zstd frame is truncated");
+  }
+  if (out.size() != size)
+    c.fail("decompressed to " + std::to_string(out.size()) + " bytes, the chunk says " + std::to_string(size));
+  return out;
+}
+
 std::vector<std::uint8_t> decompress(Cursor& c, const std::string& compression,
                                      std::span<const std::uint8_t> compressed, std::uint64_t size) {
   if (size > largest_chunk) c.fail("uncompressed size " + std::to_string(size) + " bytes is beyond reason");
@@ -158,11 +184,7 @@ std::vector<std::uint8_t> decompress(Cursor& c, const std::string& compression,
   const unsigned long long bound = ZSTD_decompressBound(compressed.data(), compressed.size());
   if (bound == ZSTD_CONTENTSIZE_ERROR || size > bound)
     c.fail("the chunk says " + std::to_string(size) + " bytes, more than its zstd frames can hold");
-  std::vector<std::uint8_t> out(static_cast<std::size_t>(size));
-  const std::size_t got = ZSTD_decompress(out.data(), out.size(), compressed.data(), compressed.size());
-  if (ZSTD_isError(got)) c.fail(std::string("zstd: ") + ZSTD_getErrorName(got));
-  if (got != size) c.fail("decompressed to " + std::to_string(got) + " bytes, the chunk says " + std::to_string(size));
-  return out;
+  return decompress_zstd(c, compressed, size);
 }
 
 // The reading state: what has been found so far, kept when a later record is damaged.
