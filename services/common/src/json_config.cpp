@@ -37,7 +37,9 @@ ConfigNode ConfigNode::load_file(const std::string& path) {
   nlohmann::json document;
   try {
     document = nlohmann::json::parse(in, nullptr, true, /*ignore_comments=*/false);
-  } catch (const nlohmann::json::parse_error& error) {
+  } catch (const nlohmann::json::exception& error) {
+    // Not only parse_error: a number beyond double ("1e999") is an out_of_range (406) from the
+    // parser (found writing fuzz/json_fuzz.cpp, which aborts on it); it must name the file too.
     throw ConfigError(path + ": not valid JSON: " + error.what());
   }
   return from_json(std::move(document), path);
@@ -94,6 +96,12 @@ long long ConfigNode::integer(const std::string& key, long long min, long long m
   if (!value.is_number_integer())
     fail(key, "expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) +
                   "], found " + (value.is_number() ? value.dump() : type_name(value)));
+  // nlohmann keeps an integer above LLONG_MAX as unsigned, and get<long long>() wraps it: 2^64 - 1
+  // would be read as -1 and pass a range such as [-1, 1] (found reviewing the fuzzed loaders).
+  if (value.is_number_unsigned() &&
+      value.get<unsigned long long>() > static_cast<unsigned long long>(std::numeric_limits<long long>::max()))
+    fail(key, "expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) +
+                  "], found " + value.dump());
   const long long number = value.get<long long>();
   if (number < min || number > max)
     fail(key, "expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) +
