@@ -1,6 +1,7 @@
 #include "replay.hpp"
 
 #include "../recorder/topics_mcap.hpp"
+#include "flight/cdr.hpp"
 #include "service/service.hpp"
 
 #include <cstdio>
@@ -84,7 +85,14 @@ std::vector<std::size_t> select_messages(const mcap::Recording& r, const ReplayO
 
 std::uint64_t run(const ReplayOptions& o, bus::Participant& participant) {
   const mcap::Recording r = mcap::read_file(o.in_path);
-  const std::vector<std::size_t> selected = select_messages(r, o);
+  std::vector<std::size_t> selected;
+  try {
+    selected = select_messages(r, o);
+  } catch (const cdr::DecodeError& e) {
+    // A sound MCAP file can still hold bytes that are not the message its schema names (damage
+    // before it was written, another program's file): say which file, as for damage to the file.
+    throw std::runtime_error(o.in_path + ": a message does not decode as its schema's type: " + e.what());
+  }
   auto publishers = make_publishers(r, participant);
 
   if (o.subscribers > 0) {
