@@ -40,3 +40,9 @@ add_subdirectory(services/fluid)
 add_subdirectory(services/recorder)
 add_subdirectory(tests)
 add_subdirectory(bench)
+
+# libFuzzer harnesses (deploy/fuzz.sh): clang only, in their own build; gcc builds never see fuzz/.
+option(FLIGHT_FUZZ "build the libFuzzer harnesses of fuzz/ (clang++)" OFF)
+if(FLIGHT_FUZZ)
+  add_subdirectory(fuzz)
+endif()

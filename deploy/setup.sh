@@ -15,6 +15,7 @@ packages=(
   libgmsh-dev gmsh libzstd-dev zlib1g-dev
   python3-vtk9 python3-matplotlib
   openssl
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do
