@@ -152,6 +152,9 @@ std::vector<std::uint8_t> decompress_zstd(Cursor& c, std::span<const std::uint8_
   std::unique_ptr<ZSTD_DCtx, decltype(&ZSTD_freeDCtx)> context(ZSTD_createDCtx(), ZSTD_freeDCtx);
   if (!context) c.fail("zstd: cannot create a decompression context");
   std::vector<std::uint8_t> out, step(ZSTD_DStreamOutSize());
+  // Room for a plausible ratio up front (recordings compress about 10:1), never for a claim.
+  constexpr std::uint64_t plausible_ratio = 64;
+  out.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(size, plausible_ratio * compressed.size())));
   ZSTD_inBuffer input{compressed.data(), compressed.size(), 0};
   std::size_t frame_open = 1;  // 0 once the last frame is decoded and flushed
   while (input.pos < input.size || frame_open != 0) {
