@@ -9,16 +9,13 @@
 
 namespace {
 
-// One file per fuzzing process (libFuzzer's -jobs/-workers run several at once), removed at
-// exit; a plain buffer so the exit handler never sees a destroyed string.
-char input_file[64];
-
+// One file per fuzzing process (libFuzzer's -jobs/-workers run several at once), removed after
+// each input (libFuzzer may leave with _Exit, past any exit handler).
 const char* input_path() {
-  if (input_file[0] == '\0') {
-    std::snprintf(input_file, sizeof input_file, "/tmp/flight_json_fuzz_%d.json", static_cast<int>(::getpid()));
-    std::atexit([] { ::unlink(input_file); });
-  }
-  return input_file;
+  static char path[64];
+  if (path[0] == '\0')
+    std::snprintf(path, sizeof path, "/tmp/flight_json_fuzz_%d.json", static_cast<int>(::getpid()));
+  return path;
 }
 
 void write_input(const std::uint8_t* data, std::size_t size) {
@@ -34,6 +31,7 @@ void write_input(const std::uint8_t* data, std::size_t size) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   write_input(data, size);
   const flight::fuzz::JsonOutcome outcome = flight::fuzz::json_outcome(input_path());
+  ::unlink(input_path());
   if (!outcome.problem.empty()) {
     std::fprintf(stderr, "json_fuzz: %s\n", outcome.problem.c_str());
     std::abort();  // libFuzzer saves the input as a crash
