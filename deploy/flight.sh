@@ -7,7 +7,8 @@
 #                    [--dds-autopilot V] [--dds-monitor V] [--domain ID|auto] [--no-setup] [--quiet]
 #                    [--autopilot-config FILE] [--external-autopilot] [--match-timeout S]
 #                    [--secure] [--checkpoint-every STEPS] [--resume] [--supervise]
-#                    [--max-restarts N]
+#                    [--max-restarts N] [--mesh-preset coarse|medium|paper] [--mesh-dir DIR]
+#                    [--spin-up S] [--inner-iterations N] [--snapshot-every STEPS]
 #
 # --external-autopilot starts everything but the built-in autopilot and waits (up to
 # --match-timeout, default 300 s then) for any DDS participant that publishes RotorCommand:
@@ -30,6 +31,11 @@
 # service dies, the others are stopped and all are started again from the newest checkpoint,
 # up to --max-restarts times (default 3). The logs of a failed attempt are kept as
 # <role>.attemptN.log.
+#
+# --fidelity resolved (the paper's Euler CFD) flies on the meshes in --mesh-dir (default
+# meshes/<vehicle>-<preset>, made with flight_mesh from --mesh-preset, default coarse, if
+# absent); the vehicle is held for --spin-up seconds (default 0.1) while the rotors spin up to
+# the hover speed; --snapshot-every writes field snapshots (VTU/PVD) into OUT/snapshots.
 #
 # Everything the flight writes goes to --out (default flights/<scenario>-<fidelity>):
 # history.csv, summary.json, flight.mcap (every message), report/ (figures and numbers from
@@ -56,6 +62,10 @@ checkpoint_every=1000
 resume=0
 supervise=""
 max_restarts=3
+mesh_preset=coarse
+mesh_dir=""
+fluid_flags=()
+snapshot_every=0
 while (($#)); do
   case "$1" in
     --scenario) scenario="$2"; shift 2 ;;
@@ -79,6 +89,11 @@ while (($#)); do
     --resume) resume=1; shift ;;
     --supervise) supervise=1; shift ;;
     --max-restarts) max_restarts="$2"; shift 2 ;;
+    --mesh-preset) mesh_preset="$2"; shift 2 ;;
+    --mesh-dir) mesh_dir="$2"; shift 2 ;;
+    --spin-up) fluid_flags+=(--spin-up "$2"); shift 2 ;;
+    --inner-iterations) fluid_flags+=(--inner-iterations "$2"); shift 2 ;;
+    --snapshot-every) snapshot_every="$2"; shift 2 ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d'; exit 0 ;;
     *) echo "flight.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
@@ -101,6 +116,18 @@ if [[ $resume == 0 ]]; then
   rm -f "$out"/history.csv "$out"/history.csv.partial "$out"/summary.json "$out"/flight.mcap "$out"/*.log \
         "$out"/*_stats.json
   rm -rf "$out/checkpoints"
+fi
+
+# The resolved fidelity's meshes, made once per vehicle and preset.
+if [[ "$fidelity" == resolved ]]; then
+  mesh_dir="${mesh_dir:-$here/meshes/sd03-$mesh_preset}"
+  if [[ ! -f "$mesh_dir/fuselage_zone.msh" ]]; then
+    echo "flight.sh: making the $mesh_preset meshes in $mesh_dir (flight_mesh, once)" >&2
+    "$build/services/fluid/mesh_tool/flight_mesh" --vehicle "$here/vehicles/sd03.json" --preset "$mesh_preset" --output "$mesh_dir" > "$out/mesh.log" 2>&1 \
+      || { echo "flight.sh: flight_mesh failed, see $out/mesh.log" >&2; exit 2; }
+  fi
+  fluid_flags+=(--mesh-dir "$mesh_dir")
+  if (( snapshot_every > 0 )); then fluid_flags+=(--snapshot-dir "$out/snapshots" --snapshot-every "$snapshot_every"); fi
 fi
 
 # One domain per flight on this machine: an exclusive lock per domain id, inherited by the
@@ -132,6 +159,8 @@ common=(--scenario "$scenario" --fidelity "$fidelity" --domain "$domain")
 [[ -n "$end_time" ]] && common+=(--end-time "$end_time")
 [[ -n "$step_timeout" ]] && common+=(--step-timeout "$step_timeout")
 [[ -z "$match_timeout" && $external == 1 ]] && match_timeout=300
+# The fluid reads its meshes and spins the rotors up before it joins.
+[[ -z "$match_timeout" && "$fidelity" == resolved ]] && match_timeout=3600
 [[ -n "$match_timeout" ]] && common+=(--match-timeout "$match_timeout")
 [[ -n "$autopilot_config" ]] && common+=(--autopilot-config "$autopilot_config")
 
@@ -194,7 +223,7 @@ fly_once() {
          "publishes RotorCommand (see the README)" >&2
     monitor_flags=(--no-autopilot-status)
   fi
-  start fluid services/fluid/service/fluid --observers 2 --stats "$out/fluid_stats.json"
+  start fluid services/fluid/service/fluid --observers 2 --stats "$out/fluid_stats.json" "${fluid_flags[@]}"
   # The monitor's progress line goes to the terminal (stderr); its summary to stdout.
   run_as monitor "$build/services/recorder/flight_monitor" --dds "${vendor[monitor]:-$vendor_all}" "${common[@]}" \
       "${checkpoint_flags[@]}" "${attempt_flags[@]}" --out "$out" "${progress[@]}" "${monitor_flags[@]}" \

@@ -114,6 +114,9 @@ TEST_P(StepWriterAgainstAStoppedReader, RefusesToGoOnWhenTheReaderNeverAcknowled
   timeouts.match = 500ms;
   bus::StepWriter<msg::VehicleState> writer(*participant, "dynamics", timeouts);
   wait_until_matched(writer);
+  // Let the reliable handshake finish too: a writer that has not yet heard from the reader
+  // does not count it among those that must acknowledge (Cyclone, on a loaded machine).
+  std::this_thread::sleep_for(300ms);
   peer.signal(SIGSTOP);
   try {
     writer.write(test::sample_state(0));

@@ -15,7 +15,8 @@ gtest_discover_tests(recorder_tests)
 set(record_test ${CMAKE_CURRENT_SOURCE_DIR}/record_test.sh)
 foreach(case recorded_flight_counts_and_values_match_history replay_into_second_recorder_holds_same_messages
              killed_recorder_is_recovered_and_accepted_by_js_reader
-             supervised_flight_survives_kill_9_of_each_role)
+             supervised_flight_survives_kill_9_of_each_role
+             resolved_fidelity_flies_in_lockstep_on_a_tiny_mesh)
   add_test(NAME Recorder.${case} COMMAND bash ${record_test} ${case})
   set_tests_properties(Recorder.${case} PROPERTIES
     ENVIRONMENT "FLIGHT_BUILD_DIR=${PROJECT_BINARY_DIR}" TIMEOUT 300 SKIP_RETURN_CODE 77)

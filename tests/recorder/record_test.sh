@@ -19,6 +19,47 @@ fly() { "$here/deploy/flight.sh" --no-setup --quiet "$@"; }
 check() { node "$js/check_mcap.js" "$@"; }
 
 case "$1" in
+  resolved_fidelity_flies_in_lockstep_on_a_tiny_mesh)
+    # Issue 4: the fluid service on the Euler CFD (moving domain, eight sliding rotor zones) in
+    # lock-step with dynamics and autopilot, on a deliberately tiny mesh (about 94,000 cells):
+    # every step flown, residuals and inner iterations reported, loads that carry the vehicle
+    # and whose parts add up, snapshots written.
+    "$build/services/fluid/mesh_tool/flight_mesh" --vehicle "$here/vehicles/sd03.json" --no-mass-properties \
+      --preset coarse --blade-size 0.07 --hub-size 0.07 --interface-size 0.3 --fuselage-size 0.5 \
+      --farfield-size 20 --output "$work/mesh" > "$work/mesh.log" 2>&1 || fail "flight_mesh: $(tail -5 "$work/mesh.log")"
+    fly --domain 157 --fidelity resolved --mesh-dir "$work/mesh" --end-time 0.004 --spin-up 0.002 \
+        --inner-iterations 2 --snapshot-every 2 --out "$work/r" || fail "the resolved flight failed"
+    check "$work/r/flight.mcap" --series > "$work/r.json" || fail "the JS reader refused the recording"
+    /usr/bin/python3 - "$work/r.json" "$work/r/history.csv" "$work/r/snapshots/flow.pvd" <<'PY'
+import csv, json, sys
+js = json.load(open(sys.argv[1])); rows = list(csv.DictReader(open(sys.argv[2])))
+pvd = open(sys.argv[3]).read()
+def check(ok, what):
+    if not ok: sys.exit("FAILED: " + what)
+t = js["topics"]
+check(len(rows) == 5 and t["BodyLoads"]["count"] == 5, "every step of the 4 ms flight, in lock-step")
+fluid = t["FluidStatus"]["last"]
+check(fluid["fidelity"] == "resolved", "the fluid says resolved")
+check(1 <= fluid["inner_iterations"] <= 2 and fluid["residual_initial"] > 0, "inner iterations and residuals reported")
+loads = t["BodyLoads"]["last"]
+thrust = loads["rotor_thrust"]
+check(all(x > 0 for x in thrust), "every rotor pushes along its axis: %s" % thrust)
+# The parts add up: fuselage plus the eight rotors is the total, in force and torque.
+for k in range(3):
+    parts = loads["fuselage_force"][k] + sum(f[k] for f in loads["rotor_force"])
+    check(abs(parts - loads["force"][k]) <= 1e-9 * max(1.0, abs(loads["force"][k])), "force parts add up (%d)" % k)
+    parts = loads["fuselage_torque"][k] + sum(f[k] for f in loads["rotor_torque"])
+    check(abs(parts - loads["torque"][k]) <= 1e-9 * max(1.0, abs(loads["torque"][k])), "torque parts add up (%d)" % k)
+# Counter-rotating pairs: the shaft torques nearly cancel in yaw (body y), unlike their sum.
+q = loads["rotor_shaft_torque"]
+check(all(x > 0 for x in q), "every rotor's shaft torque resists its spin: %s" % q)
+check(abs(loads["torque"][1]) < 0.1 * sum(q), "yaw torque %.1f N m against %.1f N m of shaft torque" % (loads["torque"][1], sum(q)))
+check(pvd.count("<DataSet") == 2, "snapshots at steps 2 and 4 (after the spin-up)")
+print("resolved: lift %.0f N, thrust per rotor %.0f..%.0f N, yaw %.1f N m, residual %.2e -> %.2e" %
+      (loads["force"][1], min(thrust), max(thrust), loads["torque"][1], fluid["residual_initial"], fluid["residual_final"]))
+PY
+    ls "$work/r/snapshots" | grep -q "flow_wall_000001.vtu" || fail "no wall snapshot"
+    ;;
   supervised_flight_survives_kill_9_of_each_role)
     # Issue 6: kill -9 each role in turn during a supervised flight; the launcher restarts the
     # services from the newest complete checkpoint, and the flight's history and recording

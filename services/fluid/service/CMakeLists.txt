@@ -1,6 +1,6 @@
-add_library(fluid_service STATIC fluid_service.cpp)
+add_library(fluid_service STATIC fluid_service.cpp resolved_fidelity.cpp)
 target_include_directories(fluid_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fluid_service PUBLIC flight_service fluid_bemt fluid_loads flight_common)
+target_link_libraries(fluid_service PUBLIC flight_service fluid_bemt fluid_loads flight_common fluid_cfd)
 flight_warnings(fluid_service)
 
 add_executable(fluid main.cpp)

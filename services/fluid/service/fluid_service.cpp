@@ -7,6 +7,7 @@
 #include "service/convert.hpp"
 
 #include <chrono>
+#include <cstdio>
 
 namespace flight::fluid_service {
 namespace {
@@ -24,15 +25,59 @@ class BemtFidelity final : public Fidelity {
   bemt::BemtModel model_;
 };
 
+// The paper's method: Euler CFD with the moving domain and the sliding rotor zones. The
+// vehicle is held while its rotors spin up to the hover speed before the first step.
+class ResolvedFidelity : public Fidelity {
+ public:
+  ResolvedFidelity(const Vehicle& vehicle, const Scenario& scenario, const ResolvedOptions& options)
+      : flow_(vehicle, scenario, options) {
+    const bemt::BemtModel rotor_model(vehicle, scenario.air_density_kg_m3);
+    const double hover_speed = bemt::hover_trim(rotor_model, vehicle.mass_properties.mass_kg * scenario.gravity_m_s2).speed_rad_s;
+    std::fprintf(stderr, "fluid: resolved CFD on %zu cells from %s; spin-up %.3f s to %.1f rad/s (bemt hover trim)\n",
+                 flow_.cell_count(), options.mesh_dir.c_str(), options.spin_up_s, hover_speed);
+    if (options.spin_up_s > 0.0) flow_.spin_up(hover_speed, options.spin_up_s, scenario.time_step_s);
+    dt_s_ = scenario.time_step_s;
+  }
+  fluid::AeroLoads compute(const fluid::BodyMotion& motion, std::span<const double> speeds, double) override {
+    return flow_.step(motion, speeds, dt_s_);
+  }
+  const char* name() const override { return "resolved"; }
+  std::uint32_t inner_iterations() const override { return static_cast<std::uint32_t>(flow_.last_inner_iterations()); }
+  double residual_initial() const override { return flow_.last_residual_initial(); }
+  double residual_final() const override { return flow_.last_residual_final(); }
+
+ private:
+  ResolvedFlow flow_;
+  double dt_s_ = 1e-3;  // [s]
+};
+
 }  // namespace
 
-std::unique_ptr<Fidelity> make_fidelity(const service::ServiceOptions& o) {
+std::unique_ptr<Fidelity> make_fidelity(const service::ServiceOptions& o, const ResolvedOptions& resolved) {
   const Scenario scenario = load_scenario(o.scenario_path);
   const Vehicle vehicle = load_vehicle(o.vehicle_path);
   if (o.fidelity == "bemt") return std::make_unique<BemtFidelity>(vehicle, scenario.air_density_kg_m3);
-  throw ConfigError("--fidelity " + o.fidelity +
-                    ": the resolved CFD fidelity is not wired into the service yet (issue 4); "
-                    "use --fidelity bemt");
+  if (o.fidelity == "resolved") {
+    if (resolved.mesh_dir.empty())
+      throw ConfigError("--fidelity resolved needs --mesh-dir (the output folder of flight_mesh)");
+    return std::make_unique<ResolvedFidelity>(vehicle, scenario, resolved);
+  }
+  throw ConfigError("--fidelity " + o.fidelity + ": expected bemt or resolved");
+}
+
+void add_resolved_flags(CLI::App& app, ResolvedOptions& r) {
+  app.add_option("--mesh-dir", r.mesh_dir, "resolved: flight_mesh output folder (fuselage_zone.msh, rotor_<i>.msh)");
+  app.add_option("--spin-up", r.spin_up_s, "resolved: seconds the vehicle is held while the rotors spin up")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_option("--inner-iterations", r.inner_iterations, "resolved: pseudo-time iterations per step (at most)")
+      ->check(CLI::Range(1, 1000))->capture_default_str();
+  app.add_option("--cfl", r.cfl, "resolved: pseudo-time CFL number")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--residual-drop", r.residual_drop, "resolved: inner iterations stop when the residual fell by this")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  app.add_option("--snapshot-dir", r.snapshot_dir, "resolved: write field snapshots (VTU/PVD) here");
+  app.add_option("--snapshot-every", r.snapshot_every, "resolved: a snapshot every this many steps (0 = none)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_option("--threads", r.threads, "resolved: OpenMP threads (0 = default)")->check(CLI::NonNegativeNumber);
 }
 
 void check_rotor_speeds(const Vehicle& vehicle, const msg::RotorCommand& command) {
@@ -66,8 +111,8 @@ msg::BodyLoads to_message(std::uint64_t step, double time_s, const fluid::AeroLo
   return m;
 }
 
-std::uint64_t run(const service::ServiceOptions& o, bus::Participant& participant) {
-  std::unique_ptr<Fidelity> fidelity = make_fidelity(o);
+std::uint64_t run(const service::ServiceOptions& o, bus::Participant& participant, const ResolvedOptions& resolved) {
+  std::unique_ptr<Fidelity> fidelity = make_fidelity(o, resolved);
   const Vehicle vehicle = load_vehicle(o.vehicle_path);
 
   bus::StepReader<msg::VehicleState> state_in(participant, "dynamics", o.timeouts);

@@ -6,6 +6,7 @@
 #include "service/service.hpp"
 
 #include "fluid/loads.hpp"
+#include "resolved_fidelity.hpp"
 #include "flight/vehicle.hpp"
 
 #include <nlohmann/json.hpp>
@@ -31,7 +32,11 @@ class Fidelity {
   virtual void restore(const nlohmann::json&) {}
 };
 
-std::unique_ptr<Fidelity> make_fidelity(const service::ServiceOptions& options);
+// --fidelity bemt or resolved (with the CFD options, resolved_fidelity.hpp).
+std::unique_ptr<Fidelity> make_fidelity(const service::ServiceOptions& options, const ResolvedOptions& resolved = {});
+
+// The fluid's own flags: the CFD options of --fidelity resolved.
+void add_resolved_flags(CLI::App& app, ResolvedOptions& options);
 
 // Refuses a command whose speeds lie outside each rotor's propeller limits (ConfigError-free:
 // a LockstepError naming the rotor, the speed and the limits), so it is never flown.
@@ -40,6 +45,7 @@ void check_rotor_speeds(const Vehicle& vehicle, const msg::RotorCommand& command
 // Copies loads into the message (rotor arrays in RotorCommand order).
 msg::BodyLoads to_message(std::uint64_t step, double time_s, const fluid::AeroLoads& loads);
 
-std::uint64_t run(const service::ServiceOptions& options, bus::Participant& participant);
+std::uint64_t run(const service::ServiceOptions& options, bus::Participant& participant,
+                  const ResolvedOptions& resolved = {});
 
 }  // namespace flight::fluid_service

@@ -92,10 +92,11 @@ int run(const std::string& role, const std::function<void()>& body) {
 
 int service_main(int argc, char** argv, const std::string& role, const std::string& description,
                  const std::function<void(const ServiceOptions&, bus::Participant&)>& body,
-                 bool stop_handlers) {
+                 bool stop_handlers, const std::function<void(CLI::App&)>& add_flags) {
   CLI::App app{description};
   ServiceOptions options;
   add_service_flags(app, options);
+  if (add_flags) add_flags(app);
   CLI11_PARSE(app, argc, argv);
   if (stop_handlers) install_stop_handlers();
   return run(role, [&] {

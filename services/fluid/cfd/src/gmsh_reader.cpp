@@ -3,6 +3,7 @@
 #include "cfd/gmsh_reader.hpp"
 
 #include <gmsh.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -28,9 +29,17 @@ class GmshSession {
     gmsh::initialize(static_cast<int>(argv.size()), argv.data(), /*readConfigFiles=*/false);
     gmsh::option::setNumber("General.Terminal", 0);
   }
-  ~GmshSession() { gmsh::finalize(); }
+  // Gmsh sets the process's OpenMP thread count to its General.NumThreads (1): give the
+  // solver its threads back.
+  ~GmshSession() {
+    gmsh::finalize();
+    omp_set_num_threads(openmp_threads_);
+  }
   GmshSession(const GmshSession&) = delete;
   GmshSession& operator=(const GmshSession&) = delete;
+
+ private:
+  int openmp_threads_ = omp_get_max_threads();
 };
 
 void open_existing(const std::string& path) {

@@ -3,6 +3,7 @@
 #include "cfd/vehicle_geometry.hpp"
 
 #include <gmsh.h>
+#include <omp.h>
 #include <unistd.h>
 
 #include <Eigen/Geometry>
@@ -45,9 +46,17 @@ class GmshSession {
     gmsh::option::setNumber("General.Terminal", 0);
     gmsh::model::add("vehicle");
   }
-  ~GmshSession() { gmsh::finalize(); }
+  // Gmsh sets the process's OpenMP thread count to its General.NumThreads (1): give the
+  // solver its threads back.
+  ~GmshSession() {
+    gmsh::finalize();
+    omp_set_num_threads(openmp_threads_);
+  }
   GmshSession(const GmshSession&) = delete;
   GmshSession& operator=(const GmshSession&) = delete;
+
+ private:
+  int openmp_threads_ = omp_get_max_threads();
 };
 
 using DimTags = gmsh::vectorpair;

@@ -42,10 +42,11 @@ int run(const std::string& role, const std::function<void()>& body);
 
 // The whole main() of a lock-step service: parses the shared flags, creates the participant
 // and runs body(options, participant) through run(). SIGINT/SIGTERM set stop_requested()
-// when install_stop_handlers is true (dynamics: it ends the flight at its next step).
+// when install_stop_handlers is true (dynamics: it ends the flight at its next step);
+// add_flags adds a service's own flags (the fluid's CFD options).
 int service_main(int argc, char** argv, const std::string& role, const std::string& description,
                  const std::function<void(const ServiceOptions&, bus::Participant&)>& body,
-                 bool stop_handlers = false);
+                 bool stop_handlers = false, const std::function<void(CLI::App&)>& add_flags = {});
 
 // Set by SIGINT/SIGTERM after install_stop_handlers().
 void install_stop_handlers();

@@ -1,0 +1,70 @@
+// bench_resolved: the resolved fidelity's cost per physical step on a flight_mesh mesh, with the
+// rotors spinning up from rest while the vehicle is held (the release procedure), and the
+// estimated wall time of the whole turning flight at that pace.
+//   bench_resolved MESH_DIR [STEPS=20] [INNER_ITERATIONS=3] [CFL=1] [VEHICLE=vehicles/sd03.json] [SNAPSHOT_DIR]
+// (with SNAPSHOT_DIR, a field snapshot after the last step)
+#include "resolved_fidelity.hpp"
+
+#include "bemt/bemt_model.hpp"
+#include "flight/scenario.hpp"
+#include "flight/vehicle.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+int main(int argc, char** argv) {
+  using namespace flight;
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: bench_resolved MESH_DIR [STEPS] [INNER_ITERATIONS] [CFL]\n");
+    return 2;
+  }
+  fluid_service::ResolvedOptions options;
+  options.mesh_dir = argv[1];
+  const int steps = argc > 2 ? std::atoi(argv[2]) : 20;
+  options.inner_iterations = argc > 3 ? std::atoi(argv[3]) : 3;
+  options.cfl = argc > 4 ? std::atof(argv[4]) : 1.0;
+  options.residual_drop = 0.0;  // always the full count of inner iterations
+  if (argc > 6) {
+    options.snapshot_dir = argv[6];
+    options.snapshot_every = steps;
+  }
+  const Scenario scenario = load_scenario(std::string(FLIGHT_SOURCE_DIR) + "/scenarios/turn.json");
+  const Vehicle vehicle = load_vehicle(argc > 5 && std::string(argv[5]) != "-" ? argv[5] : std::string(FLIGHT_SOURCE_DIR) + "/vehicles/sd03.json",
+                                       RotorCountRule::one_to_eight);
+  const bemt::BemtModel rotor_model(vehicle, scenario.air_density_kg_m3);
+  // The hover speed of the vehicle file's weight (the sd03 trim for an isolated rotor of its propeller).
+  const double hover = argc > 5 && std::string(argv[5]) != "-" ? 209.7
+                                : bemt::hover_trim(rotor_model, vehicle.mass_properties.mass_kg * scenario.gravity_m_s2).speed_rad_s;
+
+  const auto t0 = std::chrono::steady_clock::now();
+  fluid_service::ResolvedFlow flow(vehicle, scenario, options);
+  const double setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("resolved: %zu cells, %d threads, setup (read, join, build, first overlaps) %.1f s\n", flow.cell_count(),
+              omp_get_max_threads(), setup_s);
+  std::vector<double> speeds(vehicle.rotors.size(), hover);
+  const fluid::BodyMotion still;
+  const auto t1 = std::chrono::steady_clock::now();
+  for (int n = 0; n < steps; ++n) {
+    const fluid::AeroLoads l = flow.step(still, speeds, scenario.time_step_s);
+    double thrust = 0.0;
+    for (double t : l.rotor_thrust_N) thrust += t;
+    std::printf("step %3d  t %.4f s  lift %9.1f N  rotor thrust %9.1f N  rotor 0 %7.1f N %6.1f N m  inner %d  residual %.2e -> %.2e\n",
+                n + 1, flow.time_s(), l.force_world.y(), thrust, l.rotor_thrust_N[0], l.rotor_shaft_torque_Nm[0],
+                flow.last_inner_iterations(), flow.last_residual_initial(), flow.last_residual_final());
+  }
+  const fluid::AeroLoads last = flow.loads(Eigen::Quaterniond::Identity());
+  std::printf("rotor thrust [N] / shaft torque [N m]:");
+  for (std::size_t i = 0; i < last.rotor_thrust_N.size(); ++i)
+    std::printf(" %s %.1f/%.1f", vehicle.rotors[i].name.c_str(), last.rotor_thrust_N[i], last.rotor_shaft_torque_Nm[i]);
+  std::printf("\n");
+  const double per_step = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() / steps;
+  const double flight_steps = scenario.end_time_s / scenario.time_step_s;
+  std::printf("wall per physical step %.3f s (%d inner iterations, %.2f us per cell per inner iteration)\n", per_step,
+              options.inner_iterations, 1e6 * per_step / options.inner_iterations / static_cast<double>(flow.cell_count()));
+  std::printf("estimated whole turning flight (%.0f steps + 100 spin-up steps): %.1f min\n", flight_steps,
+              (flight_steps + 100) * per_step / 60.0);
+}

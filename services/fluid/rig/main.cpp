@@ -1,0 +1,63 @@
+// fluid_rig: the vehicle held fixed, its rotors spinning, the resolved CFD until the loads are
+// periodic; prints and writes (--out, JSON) each rotor's mean thrust and torque, C_T, C_Q and,
+// with two speeds, K_T and K_A. See rig.hpp.
+#include "rig.hpp"
+
+#include "flight/json_config.hpp"
+#include "service/service.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+
+int main(int argc, char** argv) {
+  using namespace flight;
+  CLI::App app{"fluid_rig: rotor loads of the held vehicle from the resolved CFD (rig mode)"};
+  rig::RigOptions o;
+  o.vehicle_path = service::project_file("vehicles/isolated_rotor.json");
+  o.scenario_path = service::project_file("scenarios/hover.json");
+  std::string out_path;
+  std::vector<double> free_stream;
+  app.add_option("--vehicle", o.vehicle_path, "vehicle JSON file (1 to 8 rotors)")->capture_default_str();
+  app.add_option("--scenario", o.scenario_path, "scenario JSON file: air density and time step")->capture_default_str();
+  app.add_option("--mesh-dir", o.resolved.mesh_dir, "flight_mesh output folder for this vehicle")->required();
+  app.add_option("--speed", o.speeds_rad_s, "rotor speed(s) [rad/s]; two or more give K_T and K_A")->capture_default_str();
+  app.add_option("--free-stream", free_stream, "air speed past the held vehicle [m/s], body axes x y z")->expected(3);
+  app.add_option("--max-time", o.max_time_s, "physical time per speed if not periodic before [s]")->capture_default_str();
+  app.add_option("--revolutions", o.fixed_revolutions, "run exactly this many revolutions per speed (0: until periodic)")
+      ->capture_default_str();
+  app.add_option("--tolerance", o.periodic_tolerance, "periodic: a revolution's mean thrust changed by less than this")
+      ->capture_default_str();
+  app.add_option("--inner-iterations", o.resolved.inner_iterations, "pseudo-time iterations per step")->capture_default_str();
+  app.add_option("--cfl", o.resolved.cfl, "pseudo-time CFL number")->capture_default_str();
+  app.add_option("--out", out_path, "write the results as JSON here");
+  CLI11_PARSE(app, argc, argv);
+  if (!free_stream.empty()) o.free_stream_m_s = {free_stream[0], free_stream[1], free_stream[2]};
+
+  return service::run("fluid_rig", [&] {
+    const rig::RigResult r = rig::run_rig(o);
+    nlohmann::json runs = nlohmann::json::array();
+    for (const auto& run : r.runs) {
+      nlohmann::json rotors = nlohmann::json::array();
+      std::printf("%.1f rad/s: %s after %d revolutions (%.3f s, last change %.2f%%)\n", run.speed_rad_s,
+                  run.periodic ? "periodic" : "NOT periodic", run.revolutions, run.simulated_s, 100.0 * run.last_change);
+      for (std::size_t i = 0; i < run.rotors.size(); ++i) {
+        const auto& m = run.rotors[i];
+        std::printf("  rotor %zu: thrust %.1f N, shaft torque %.2f N m, C_T %.5f, C_Q %.6f\n", i, m.thrust_N,
+                    m.shaft_torque_Nm, m.thrust_coefficient, m.torque_coefficient);
+        rotors.push_back({{"thrust_N", m.thrust_N}, {"shaft_torque_Nm", m.shaft_torque_Nm},
+                          {"thrust_coefficient", m.thrust_coefficient}, {"torque_coefficient", m.torque_coefficient}});
+      }
+      runs.push_back({{"speed_rad_s", run.speed_rad_s}, {"periodic", run.periodic}, {"revolutions", run.revolutions},
+                      {"simulated_s", run.simulated_s}, {"last_change", run.last_change}, {"rotors", rotors},
+                      {"revolution_mean_thrust_N", run.revolution_mean_thrust_N}});
+    }
+    if (r.runs.size() >= 2)
+      std::printf("K_T = %.3f N s/rad, K_A = %.4f N m s/rad (mean dT/dOmega, dQ/dOmega over the rotors)\n",
+                  r.thrust_per_speed_N_per_rad_s, r.torque_per_speed_Nm_per_rad_s);
+    if (!out_path.empty())
+      service::write_json_atomically(out_path, {{"mesh_dir", o.resolved.mesh_dir}, {"vehicle", o.vehicle_path},
+                                                {"runs", runs}, {"K_T_N_s_per_rad", r.thrust_per_speed_N_per_rad_s},
+                                                {"K_A_N_m_s_per_rad", r.torque_per_speed_Nm_per_rad_s}});
+  });
+}

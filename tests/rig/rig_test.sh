@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Rig mode (issue 4 item 7) on a tiny isolated-rotor mesh: the held rotor pushes along its axis,
+# its shaft torque resists the spin, K_T and K_A come out positive, and the coefficients obey
+# the similarity law: at the same number of revolutions from rest, C_T and C_Q hardly depend
+# on the speed (only through the tip Mach number, 0.39 against 0.47 here).
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+build="${FLIGHT_BUILD_DIR:-$here/build}"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAILED: $*" >&2; exit 1; }
+"$build/services/fluid/mesh_tool/flight_mesh" --vehicle "$here/vehicles/isolated_rotor.json" --no-mass-properties \
+  --preset coarse --blade-size 0.06 --hub-size 0.06 --interface-size 0.15 --farfield-size 10 \
+  --output "$work/mesh" > "$work/mesh.log" 2>&1 || fail "flight_mesh: $(tail -5 "$work/mesh.log")"
+"$build/services/fluid/rig/fluid_rig" --vehicle "$here/vehicles/isolated_rotor.json" --mesh-dir "$work/mesh" \
+  --speed 190 230 --revolutions 3 --inner-iterations 2 --out "$work/rig.json" 2> "$work/rig.log" \
+  || fail "fluid_rig: $(tail -5 "$work/rig.log")"
+/usr/bin/python3 - "$work/rig.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+def check(ok, what):
+    if not ok: sys.exit("FAILED: " + what + ": " + json.dumps(r))
+a, b = (run["rotors"][0] for run in r["runs"])
+check(all(run["revolutions"] == 3 for run in r["runs"]), "three revolutions at each speed")
+check(a["thrust_N"] > 0 and b["thrust_N"] > a["thrust_N"], "thrust along the axis, growing with speed")
+check(a["shaft_torque_Nm"] > 0 and b["shaft_torque_Nm"] > a["shaft_torque_Nm"], "shaft torque resists the spin")
+check(r["K_T_N_s_per_rad"] > 0 and r["K_A_N_m_s_per_rad"] > 0, "K_T and K_A positive")
+check(abs(b["thrust_coefficient"] / a["thrust_coefficient"] - 1) < 0.15, "C_T nearly independent of the speed")
+check(abs(b["torque_coefficient"] / a["torque_coefficient"] - 1) < 0.15, "C_Q nearly independent of the speed")
+print("rig: C_T %.4f / %.4f, C_Q %.5f / %.5f, K_T %.2f N s/rad, K_A %.3f N m s/rad" % (
+    a["thrust_coefficient"], b["thrust_coefficient"], a["torque_coefficient"], b["torque_coefficient"],
+    r["K_T_N_s_per_rad"], r["K_A_N_m_s_per_rad"]))
+PY
