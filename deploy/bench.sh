@@ -2,7 +2,7 @@
 # Builds the project (deploy/setup.sh) and runs every benchmark in bench/, each printing one
 # JSON line per figure on stdout (progress and notes go to stderr). Benchmarks measure; they
 # never fail on speed.
-#   deploy/bench.sh [--only NAME]   NAME: dynamics, bemt, pingpong, lockstep, mesh, solver
+#   deploy/bench.sh [--only NAME]   NAME: dynamics, bemt, pingpong, lockstep, mesh, solver, resolved
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 only=""
@@ -23,3 +23,11 @@ run pingpong "$build/bench/bus/bus_pingpong" cyclone 5000 162
 run lockstep "$here/bench/lockstep/lockstep_bench.sh"
 run mesh "$build/bench/cfd_mesh/cfd_mesh_bench"
 run solver "$build/bench/cfd/bench_solver"
+# The resolved fidelity on the coarse sd03 mesh (made once into meshes/, as flight.sh does):
+# wall time per physical step at 3 inner iterations, and the turning flight's estimated time.
+if [[ -z "$only" || "$only" == resolved ]]; then
+  mesh="$here/meshes/sd03-coarse"
+  [[ -f "$mesh/fuselage_zone.msh" ]] || "$build/services/fluid/mesh_tool/flight_mesh" --vehicle "$here/vehicles/sd03.json" \
+    --preset coarse --output "$mesh" >&2
+  run resolved "$build/bench/resolved/bench_resolved" "$mesh" 10 3 1.0
+fi

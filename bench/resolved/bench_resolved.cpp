@@ -1,6 +1,7 @@
 // bench_resolved: the resolved fidelity's cost per physical step on a flight_mesh mesh, with the
-// rotors spinning up from rest while the vehicle is held (the release procedure), and the
-// estimated wall time of the whole turning flight at that pace.
+// rotors at the hover speed from rest while the vehicle is held (the release procedure), and the
+// estimated wall time of the whole turning flight at that pace. One JSON line of figures on
+// stdout; the steps' loads and residuals on stderr.
 //   bench_resolved MESH_DIR [STEPS=20] [INNER_ITERATIONS=3] [CFL=1] [VEHICLE=vehicles/sd03.json] [SNAPSHOT_DIR]
 // (with SNAPSHOT_DIR, a field snapshot after the last step)
 #include "resolved_fidelity.hpp"
@@ -43,7 +44,7 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   fluid_service::ResolvedFlow flow(vehicle, scenario, options);
   const double setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("resolved: %zu cells, %d threads, setup (read, join, build, first overlaps) %.1f s\n", flow.cell_count(),
+  std::fprintf(stderr, "bench_resolved: %zu cells, %d threads, setup (read, join, build, first overlaps) %.1f s\n", flow.cell_count(),
               omp_get_max_threads(), setup_s);
   std::vector<double> speeds(vehicle.rotors.size(), hover);
   const fluid::BodyMotion still;
@@ -52,19 +53,23 @@ int main(int argc, char** argv) {
     const fluid::AeroLoads l = flow.step(still, speeds, scenario.time_step_s);
     double thrust = 0.0;
     for (double t : l.rotor_thrust_N) thrust += t;
-    std::printf("step %3d  t %.4f s  lift %9.1f N  rotor thrust %9.1f N  rotor 0 %7.1f N %6.1f N m  inner %d  residual %.2e -> %.2e\n",
+    std::fprintf(stderr, "step %3d  t %.4f s  lift %9.1f N  rotor thrust %9.1f N  rotor 0 %7.1f N %6.1f N m  inner %d  residual %.2e -> %.2e\n",
                 n + 1, flow.time_s(), l.force_world.y(), thrust, l.rotor_thrust_N[0], l.rotor_shaft_torque_Nm[0],
                 flow.last_inner_iterations(), flow.last_residual_initial(), flow.last_residual_final());
   }
   const fluid::AeroLoads last = flow.loads(Eigen::Quaterniond::Identity());
-  std::printf("rotor thrust [N] / shaft torque [N m]:");
+  std::fprintf(stderr, "rotor thrust [N] / shaft torque [N m]:");
   for (std::size_t i = 0; i < last.rotor_thrust_N.size(); ++i)
-    std::printf(" %s %.1f/%.1f", vehicle.rotors[i].name.c_str(), last.rotor_thrust_N[i], last.rotor_shaft_torque_Nm[i]);
-  std::printf("\n");
+    std::fprintf(stderr, " %s %.1f/%.1f", vehicle.rotors[i].name.c_str(), last.rotor_thrust_N[i], last.rotor_shaft_torque_Nm[i]);
+  std::fprintf(stderr, "\n");
   const double per_step = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() / steps;
   const double flight_steps = scenario.end_time_s / scenario.time_step_s;
-  std::printf("wall per physical step %.3f s (%d inner iterations, %.2f us per cell per inner iteration)\n", per_step,
-              options.inner_iterations, 1e6 * per_step / options.inner_iterations / static_cast<double>(flow.cell_count()));
-  std::printf("estimated whole turning flight (%.0f steps + 100 spin-up steps): %.1f min\n", flight_steps,
-              (flight_steps + 100) * per_step / 60.0);
+  const double flight_minutes = (flight_steps + 100) * per_step / 60.0;
+  std::printf("{\"bench\":\"resolved\",\"cells\":%zu,\"threads\":%d,\"inner_iterations_per_step\":%d,"
+              "\"wall_per_step_s\":%.4f,\"us_per_cell_inner_iteration\":%.3f,\"setup_s\":%.2f,"
+              "\"estimated_turn_flight_min\":%.1f}\n",
+              flow.cell_count(), omp_get_max_threads(), options.inner_iterations, per_step,
+              1e6 * per_step / options.inner_iterations / static_cast<double>(flow.cell_count()), setup_s, flight_minutes);
+  std::fprintf(stderr, "bench_resolved: %.3f s per physical step; the whole turning flight (%.0f steps + 100 of spin-up) ~%.0f min\n",
+               per_step, flight_steps, flight_minutes);
 }
