@@ -42,6 +42,13 @@ class ResolvedFidelity : public Fidelity {
     return flow_.step(motion, speeds, dt_s_);
   }
   const char* name() const override { return "resolved"; }
+  // The flow field, its previous time level and the zone angles are not saved yet: a resolved
+  // flight cannot be resumed, and says so rather than going on from another flow.
+  nlohmann::json save() const override { return {{"flow_saved", false}}; }
+  void restore(const nlohmann::json&) override {
+    throw ConfigError("--resume-step: checkpoints of the resolved flow (field, BDF2 history, zone angles) are not "
+                      "implemented yet, so a resolved flight cannot be resumed");
+  }
   std::uint32_t inner_iterations() const override { return static_cast<std::uint32_t>(flow_.last_inner_iterations()); }
   double residual_initial() const override { return flow_.last_residual_initial(); }
   double residual_final() const override { return flow_.last_residual_final(); }
