@@ -27,8 +27,9 @@
 # Checkpoints: every service saves its state every --checkpoint-every steps (default 1000; 0
 # = never) into OUT/checkpoints/<role>/. --resume continues the flight in OUT from the newest
 # step that every role saved; the result is identical, bit for bit, to a flight that was never
-# interrupted (bemt; the resolved flow field is not checkpointed yet, so a resolved flight
-# refuses to resume). --supervise does that by itself: when a
+# interrupted (the fluid's checkpoint of a resolved flight holds its flow field, BDF2 history and
+# zone angles in a binary file beside it). --supervise (the default for --fidelity resolved)
+# does that by itself: when a
 # service dies, the others are stopped and all are started again from the newest checkpoint,
 # up to --max-restarts times (default 3). The logs of a failed attempt are kept as
 # <role>.attemptN.log.
@@ -102,8 +103,7 @@ done
 [[ -f "$scenario" ]] || { echo "flight.sh: scenario file not found: $scenario" >&2; exit 2; }
 [[ "$checkpoint_every" =~ ^[0-9]+$ ]] || { echo "flight.sh: --checkpoint-every must be a number of steps, got '$checkpoint_every'" >&2; exit 2; }
 [[ "$max_restarts" =~ ^[0-9]+$ ]] || { echo "flight.sh: --max-restarts must be a number, got '$max_restarts'" >&2; exit 2; }
-# (Supervision is not the default for resolved yet: its flow field is not in the checkpoints.)
-[[ -n "$supervise" ]] || supervise=0
+[[ -n "$supervise" ]] || { [[ "$fidelity" == resolved ]] && supervise=1 || supervise=0; }
 if [[ $external == 1 && ( $resume == 1 || $supervise == 1 ) ]]; then
   echo "flight.sh: --resume and --supervise need the built-in autopilot (an external one keeps no checkpoints)" >&2
   exit 2

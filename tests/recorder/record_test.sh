@@ -59,6 +59,21 @@ print("resolved: lift %.0f N, thrust per rotor %.0f..%.0f N, yaw %.1f N m, resid
       (loads["force"][1], min(thrust), max(thrust), loads["torque"][1], fluid["residual_initial"], fluid["residual_final"]))
 PY
     ls "$work/r/snapshots" | grep -q "flow_wall_000001.vtu" || fail "no wall snapshot"
+    # Issue 6: a resolved flight resumed from a checkpoint equals the uninterrupted one, bit for
+    # bit. The flight of 6 steps saves every 2; the same flight stopped at step 4 is resumed
+    # from its step-2 checkpoint (flow field, BDF2 history, zone angles) and flown to step 6.
+    resolved=(--domain 157 --fidelity resolved --mesh-dir "$work/mesh" --spin-up 0.002 --inner-iterations 2
+              --checkpoint-every 2)
+    fly "${resolved[@]}" --end-time 0.006 --out "$work/whole" || fail "the 6-step resolved flight failed"
+    fly "${resolved[@]}" --end-time 0.004 --out "$work/parts" || fail "the 4-step resolved flight failed"
+    for role in dynamics autopilot fluid monitor recorder; do rm -f "$work/parts/checkpoints/$role/4.json"*; done
+    [[ -f "$work/parts/checkpoints/fluid/2.json.flow" ]] || fail "no flow file beside the fluid's checkpoint"
+    mv "$work/parts/history.csv" "$work/parts/history.csv.partial"  # as a broken flight leaves it
+    fly "${resolved[@]}" --end-time 0.006 --resume --out "$work/parts" 2> "$work/resume.err" \
+      || fail "the resumed resolved flight failed: $(cat "$work/resume.err")"
+    grep -q "resuming the flight in .* from step 2" "$work/resume.err" || fail "did not resume from step 2"
+    cmp "$work/whole/history.csv" "$work/parts/history.csv" || fail "the resumed resolved flight differs"
+    echo "resolved flight resumed at step 2: history identical to the uninterrupted flight"
     ;;
   supervised_flight_survives_kill_9_of_each_role)
     # Issue 6: kill -9 each role in turn during a supervised flight; the launcher restarts the

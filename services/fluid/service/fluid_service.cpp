@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 
 namespace flight::fluid_service {
 namespace {
@@ -42,13 +43,12 @@ class ResolvedFidelity : public Fidelity {
     return flow_.step(motion, speeds, dt_s_);
   }
   const char* name() const override { return "resolved"; }
-  // The flow field, its previous time level and the zone angles are not saved yet: a resolved
-  // flight cannot be resumed, and says so rather than going on from another flow.
-  nlohmann::json save() const override { return {{"flow_saved", false}}; }
-  void restore(const nlohmann::json&) override {
-    throw ConfigError("--resume-step: checkpoints of the resolved flow (field, BDF2 history, zone angles) are not "
-                      "implemented yet, so a resolved flight cannot be resumed");
+  // The flow (field, BDF2 history, zone angles) goes into a binary file beside the checkpoint.
+  nlohmann::json save(const std::string& blob_path) const override {
+    flow_.save(blob_path);
+    return {{"flow_file", std::filesystem::path(blob_path).filename().string()}};
   }
+  void restore(const nlohmann::json&, const std::string& blob_path) override { flow_.restore(blob_path); }
   std::uint32_t inner_iterations() const override { return static_cast<std::uint32_t>(flow_.last_inner_iterations()); }
   double residual_initial() const override { return flow_.last_residual_initial(); }
   double residual_final() const override { return flow_.last_residual_final(); }
@@ -119,7 +119,9 @@ msg::BodyLoads to_message(std::uint64_t step, double time_s, const fluid::AeroLo
 }
 
 std::uint64_t run(const service::ServiceOptions& o, bus::Participant& participant, const ResolvedOptions& resolved) {
-  std::unique_ptr<Fidelity> fidelity = make_fidelity(o, resolved);
+  ResolvedOptions cfd = resolved;
+  if (o.checkpoint.resume_step) cfd.spin_up_s = 0.0;  // the flow comes from the checkpoint
+  std::unique_ptr<Fidelity> fidelity = make_fidelity(o, cfd);
   const Vehicle vehicle = load_vehicle(o.vehicle_path);
 
   bus::StepReader<msg::VehicleState> state_in(participant, "dynamics", o.timeouts);
@@ -135,11 +137,13 @@ std::uint64_t run(const service::ServiceOptions& o, bus::Participant& participan
 
   service::Stats stats;
   std::vector<double> speeds(vehicle.rotors.size());
-  // Checkpoint k: the fidelity's state before step k (none for bemt, which keeps no state).
+  // Checkpoint k: the fidelity's state before step k (none for bemt, which keeps no state; the
+  // resolved flow in a binary file beside the checkpoint).
   const service::Checkpoints checkpoints(o.checkpoint, "fluid");
-  if (const auto saved = checkpoints.resume()) fidelity->restore(saved->at("fidelity"));
+  const auto flow_file = [&](std::uint64_t k) { return checkpoints.path(k) + ".flow"; };
+  if (const auto saved = checkpoints.resume()) fidelity->restore(saved->at("fidelity"), flow_file(checkpoints.first_step()));
   for (std::uint64_t k = checkpoints.first_step();; ++k) {
-    if (checkpoints.due(k)) checkpoints.save(k, {{"fidelity", fidelity->save()}});
+    if (checkpoints.due(k)) checkpoints.save(k, {{"fidelity", fidelity->save(flow_file(k))}});
     const msg::VehicleState state = state_in.wait_for(k);
     const msg::RotorCommand command = command_in.wait_for(k);
     check_rotor_speeds(vehicle, command);

@@ -28,8 +28,9 @@ class Fidelity {
   virtual double residual_final() const { return 0.0; }
   // What a checkpoint holds to continue the flow from a step (service/checkpoint.hpp);
   // a stateless fidelity (bemt) saves nothing.
-  virtual nlohmann::json save() const { return nlohmann::json::object(); }
-  virtual void restore(const nlohmann::json&) {}
+  // blob_path: where a fidelity with much state (the resolved flow) may write it in binary.
+  virtual nlohmann::json save(const std::string& /*blob_path*/) const { return nlohmann::json::object(); }
+  virtual void restore(const nlohmann::json& /*saved*/, const std::string& /*blob_path*/) {}
 };
 
 // --fidelity bemt or resolved (with the CFD options, resolved_fidelity.hpp).

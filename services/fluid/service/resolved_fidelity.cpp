@@ -14,7 +14,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 
 namespace flight::fluid_service {
 namespace {
@@ -227,6 +229,82 @@ fluid::AeroLoads ResolvedFlow::step(const fluid::BodyMotion& motion, std::span<c
 
 fluid::AeroLoads ResolvedFlow::loads(const Eigen::Quaterniond& orientation) const {
   return solver_->loads(orientation, scales_);
+}
+
+namespace {
+
+constexpr char flow_file_magic[8] = {'F', 'L', 'O', 'W', 'v', '1', '\0', '\0'};
+
+template <class T>
+void put(std::ofstream& out, const T& value) {
+  out.write(reinterpret_cast<const char*>(&value), sizeof(T));
+}
+template <class T>
+void put_all(std::ofstream& out, const std::vector<T>& values) {
+  out.write(reinterpret_cast<const char*>(values.data()), static_cast<std::streamsize>(values.size() * sizeof(T)));
+}
+template <class T>
+T get(std::ifstream& in, const std::string& path) {
+  T value;
+  if (!in.read(reinterpret_cast<char*>(&value), sizeof(T))) throw ConfigError(path + ": the flow file is cut short");
+  return value;
+}
+template <class T>
+void get_all(std::ifstream& in, std::vector<T>& values, const std::string& path) {
+  if (!in.read(reinterpret_cast<char*>(values.data()), static_cast<std::streamsize>(values.size() * sizeof(T))))
+    throw ConfigError(path + ": the flow file is cut short");
+}
+
+}  // namespace
+
+void ResolvedFlow::save(const std::string& path) const {
+  const cfd::Solver::FlowState state = solver_->solver_.flow_state();
+  const std::string partial = path + ".partial";
+  if (const auto parent = std::filesystem::path(path).parent_path(); !parent.empty())
+    std::filesystem::create_directories(parent);
+  {
+    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+    out.write(flow_file_magic, sizeof flow_file_magic);
+    put(out, static_cast<std::uint64_t>(state.q.size()));
+    put(out, static_cast<std::uint64_t>(solver_->sliding_.rotating_zones().size()));
+    put(out, state.time);
+    put(out, state.previous_dt);
+    put(out, static_cast<std::int64_t>(state.completed_steps));
+    put(out, static_cast<std::int64_t>(steps_));
+    for (std::size_t i = 0; i < solver_->sliding_.rotating_zones().size(); ++i) put(out, solver_->sliding_.angle(i));
+    put_all(out, state.q);
+    put_all(out, state.q_n);
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write " + partial);
+  }
+  std::filesystem::rename(partial, path);
+}
+
+void ResolvedFlow::restore(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path + ": no flow file to resume from");
+  char magic[sizeof flow_file_magic];
+  if (!in.read(magic, sizeof magic) || std::memcmp(magic, flow_file_magic, sizeof magic) != 0)
+    throw ConfigError(path + ": not a flow file of this version");
+  const auto cells = get<std::uint64_t>(in, path);
+  const auto zones = get<std::uint64_t>(in, path);
+  if (cells != cell_count() || zones != solver_->sliding_.rotating_zones().size())
+    throw ConfigError(path + ": a flow of " + std::to_string(cells) + " cells and " + std::to_string(zones) +
+                      " rotor zones, but this mesh has " + std::to_string(cell_count()) + " and " +
+                      std::to_string(solver_->sliding_.rotating_zones().size()));
+  cfd::Solver::FlowState state;
+  state.time = get<double>(in, path);
+  state.previous_dt = get<double>(in, path);
+  state.completed_steps = static_cast<int>(get<std::int64_t>(in, path));
+  steps_ = static_cast<long>(get<std::int64_t>(in, path));
+  std::vector<double> angles(zones);
+  for (double& a : angles) a = get<double>(in, path);
+  state.q.resize(cells);
+  state.q_n.resize(cells);
+  get_all(in, state.q, path);
+  get_all(in, state.q_n, path);
+  solver_->sliding_.set_angles(angles);
+  solver_->solver_.restore_flow_state(state);
 }
 
 void ResolvedFlow::write_snapshot_if_due() {

@@ -62,6 +62,11 @@ class ResolvedFlow {
   // Loads of the current flow (motion only rotates the forces into world axes).
   fluid::AeroLoads loads(const Eigen::Quaterniond& orientation) const;
 
+  // The flow (state, BDF2 history, zone angles, step count) to a binary file and back, for
+  // checkpoints; written to path.partial and renamed. restore refuses a file of another mesh.
+  void save(const std::string& path) const;
+  void restore(const std::string& path);
+
   int last_inner_iterations() const { return last_iterations_; }
   double last_residual_initial() const { return last_residual_initial_; }
   double last_residual_final() const { return last_residual_final_; }

@@ -51,7 +51,10 @@ void Checkpoints::save(std::uint64_t k, const nlohmann::json& state) const {
   const std::set<std::uint64_t> steps = saved_steps(options_.dir + "/" + role_);
   std::size_t newer = 0;
   for (auto it = steps.rbegin(); it != steps.rend(); ++it)
-    if (++newer > kept_checkpoints) fs::remove(path(*it));
+    if (++newer > kept_checkpoints) {
+      fs::remove(path(*it));
+      fs::remove(path(*it) + ".flow");  // a fidelity's binary state beside it (resolved)
+    }
 }
 
 std::optional<nlohmann::json> Checkpoints::resume() const {

@@ -244,6 +244,18 @@ void Solver::set_conserved(std::span<const Conserved> q) {
   for (std::size_t c = 0; c < q_.size(); ++c) w_[c] = to_primitive(q_[c]);
 }
 
+void Solver::restore_flow_state(const FlowState& state) {
+  if (state.q.size() != q_.size() || state.q_n.size() != q_.size())
+    throw std::invalid_argument("Solver::restore_flow_state: " + std::to_string(state.q.size()) +
+                                " cell states for a mesh of " + std::to_string(q_.size()) + " cells");
+  set_conserved(state.q);
+  q_n_ = state.q_n;
+  time_ = state.time;
+  previous_dt_ = state.previous_dt;
+  completed_steps_ = state.completed_steps;
+  sliding_geometry_stale_ = true;
+}
+
 void Solver::evaluate_fluxes() {
   // (MPI: the halo exchange of w_ goes here.)
   const BoundaryInputs inputs{free_stream_, grid_speed_normal_};

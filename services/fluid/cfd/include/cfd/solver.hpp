@@ -108,6 +108,16 @@ class Solver {
   // residual fell by residual_drop or max_iterations ran.
   IterationReport iterate_steady(int max_iterations, double residual_drop);
 
+  // What a restart needs to go on bit for bit (checkpoints): the state, the previous time level
+  // of BDF2 and the step history. A sliding mesh's zone angles are its own (SlidingMesh::angle).
+  struct FlowState {
+    std::vector<Conserved> q, q_n;
+    double time = 0.0, previous_dt = 0.0;
+    int completed_steps = 0;
+  };
+  FlowState flow_state() const { return {q_, q_n_, time_, previous_dt_, completed_steps_}; }
+  void restore_flow_state(const FlowState& state);
+
   const std::vector<Conserved>& conserved() const { return q_; }
   Primitive primitive(Index cell) const { return w_[cell]; }
   double time() const { return time_; }
