@@ -26,6 +26,7 @@ RigRun run_at(const Vehicle& vehicle, const Scenario& scenario, const RigOptions
 
   RigRun run;
   run.speed_rad_s = speed;
+  int calm_revolutions = 0;
   std::vector<double> thrust_sum(rotors, 0.0), torque_sum(rotors, 0.0);
   const auto start = std::chrono::steady_clock::now();
   for (long n = 1; n <= max_steps; ++n) {
@@ -51,7 +52,11 @@ RigRun run_at(const Vehicle& vehicle, const Scenario& scenario, const RigOptions
                  "%.1f s wall, ~%.0f s left at most\n", speed, run.revolutions, n * dt, mean, run.rotors[0].shaft_torque_Nm,
                  100.0 * run.last_change, wall, wall * static_cast<double>(max_steps - n) / static_cast<double>(n));
     run.simulated_s = static_cast<double>(n) * dt;
-    run.periodic = run.revolutions >= o.min_revolutions && run.last_change < o.periodic_tolerance;
+    // Periodic once the mean thrust has changed by less than the tolerance for three revolutions
+    // in a row: a single quiet revolution is no proof (the wake of a started rotor has
+    // plateaus, and one stopped a medium-mesh run at revolution 6 of about 25).
+    calm_revolutions = run.revolutions > 1 && run.last_change < o.periodic_tolerance ? calm_revolutions + 1 : 0;
+    run.periodic = run.revolutions >= o.min_revolutions && calm_revolutions >= 3;
     if (o.fixed_revolutions > 0) {
       if (run.revolutions == o.fixed_revolutions) break;
       continue;

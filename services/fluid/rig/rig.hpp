@@ -20,7 +20,7 @@ struct RigOptions {
   std::vector<double> speeds_rad_s{209.7};                 // one run per speed, every rotor at it
   Eigen::Vector3d free_stream_m_s = Eigen::Vector3d::Zero();  // [m/s] body axes, air past the held vehicle
   double max_time_s = 1.0;                                 // [s] per speed, if the loads are not periodic before
-  double periodic_tolerance = 0.01;                        // [-] change of a revolution's mean thrust
+  double periodic_tolerance = 0.01;                        // [-] change of a revolution's mean thrust, 3 in a row
   int min_revolutions = 3;                                 // [-] before periodicity is judged
   int fixed_revolutions = 0;                               // [-] > 0: exactly this many, periodic or not
 };
@@ -36,7 +36,7 @@ struct RigRun {
   double speed_rad_s = 0.0;
   double simulated_s = 0.0;        // [s] of physical time
   int revolutions = 0;
-  bool periodic = false;           // the last revolution's mean thrust changed by less than the tolerance
+  bool periodic = false;           // the mean thrust changed by less than the tolerance for 3 revolutions
   double last_change = 0.0;        // [-] that change
   std::vector<RotorMeans> rotors;
   std::vector<double> revolution_mean_thrust_N;  // [N] rotor 0, per revolution (convergence history)
