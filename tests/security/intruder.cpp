@@ -65,6 +65,7 @@ void probe_every_topic(flight::bus::Participant& participant) {
         allowed = false;
       }
       std::printf("intruder: probe %s %s %s\n", name.c_str(), kind, allowed ? "allowed" : "refused");
+      std::fflush(stdout);  // each answer out at once: a crash at exit must not take them along
     };
     report("publish", [&] { participant.create_writer(topic, bus::QosProfile::step_stream); });
     report("subscribe", [&] { participant.create_reader(topic, bus::QosProfile::step_stream); });

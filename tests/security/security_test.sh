@@ -146,13 +146,15 @@ case "$1" in
     for vendor in fastdds cyclone; do
       for role in dynamics autopilot fluid monitor recorder replay operator; do
         FLIGHT_DDS_SECURITY_DIR="$work/sec" FLIGHT_DDS_SECURITY_IDENTITY="$role" \
-          "$intruder" --dds "$vendor" --domain 170 --probe 2>/dev/null | grep '^intruder: probe' > "$work/probe.txt" || true
+          "$intruder" --dds "$vendor" --domain 170 --probe 2>"$work/probe.err" \
+          | grep -o 'intruder: probe [A-Za-z]* [a-z]* [a-z]*' > "$work/probe.txt" || true
+        # (-o, not ^: Fast DDS's log thread writes to stdout too, and a log line may run into ours)
         for topic in "${!publishers[@]}"; do
           for mode in publish subscribe; do
             [[ $mode == publish ]] && allowed="${publishers[$topic]}" || allowed="${subscribers[$topic]}"
             [[ " $allowed " == *" $role "* ]] && expected=allowed || expected=refused
             grep -qx "intruder: probe $topic $mode $expected" "$work/probe.txt" \
-              || fail "$vendor: $role should be $expected to $mode $topic; probe said: $(grep " $topic $mode " "$work/probe.txt")"
+              || fail "$vendor: $role should be $expected to $mode $topic; probe said: $(grep " $topic $mode " "$work/probe.txt"); its stderr: $(tail -n 5 "$work/probe.err")"
           done
         done
       done
