@@ -4,6 +4,7 @@
 // body axes, stays uniform while its components turn at -omega x U as they must.
 #include "cfd/mesh_builder.hpp"
 #include "cfd/solver.hpp"
+#include "solver_checks.hpp"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -18,13 +19,7 @@ Mesh box(BoundaryKind kind) {
   return build_mesh(box_tetrahedra(6, 5, 4, Vec3(-0.6, -0.5, -0.4), Vec3(0.6, 0.5, 0.4), box_sides(kind)));
 }
 
-double max_deviation(const Solver& solver, const Mesh& mesh, const Primitive& expected) {
-  double deviation = 0.0;
-  for (Index c = 0; c < mesh.cell_count(); ++c)
-    for (int k = 0; k < variable_count; ++k)
-      deviation = std::max(deviation, std::abs(solver.primitive(c)[k] - expected[k]));
-  return deviation;
-}
+using test::max_deviation;
 
 TEST(MovingDomain, FluidAtRestStaysAtRestUnderArbitraryTranslationAndRotation) {
   {

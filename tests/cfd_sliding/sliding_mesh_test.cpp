@@ -5,6 +5,7 @@
 #include "cfd/mesh_builder.hpp"
 #include "cfd/sliding_interface.hpp"
 #include "cfd/solver.hpp"
+#include "solver_checks.hpp"
 #include "cfd/vehicle_geometry.hpp"
 #include "flight/vehicle.hpp"
 
@@ -50,13 +51,7 @@ SolverConfig fixed_inner_iterations(int iterations) {
   return config;
 }
 
-double max_deviation(const Solver& solver, const Mesh& mesh, const Primitive& expected) {
-  double deviation = 0.0;
-  for (Index c = 0; c < mesh.cell_count(); ++c)
-    for (int k = 0; k < variable_count; ++k)
-      deviation = std::max(deviation, std::abs(solver.primitive(c)[k] - expected[k]));
-  return deviation;
-}
+using test::max_deviation;
 
 std::array<double, variable_count> totals(const Solver& solver, const Mesh& mesh) {
   std::array<double, variable_count> sum{};
