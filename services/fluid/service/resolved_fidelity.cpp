@@ -55,8 +55,6 @@ class ResolvedSolver {
       walls_.push_back(p);
       wall_names_.push_back(mesh.patches[p].name);
     }
-    const auto zones = cfd::rotor_zones(vehicle, cfd::mesh_preset("coarse").geometry);
-    for (std::size_t i = 0; i < vehicle.rotors.size(); ++i) hub_L_.push_back(zones[i].hub_m / scales.length_m);
   }
 
   static cfd::Mesh read_mesh(const Vehicle& vehicle, const ResolvedOptions& options, const ReferenceScales& scales) {
@@ -123,7 +121,7 @@ class ResolvedSolver {
     out.torque_body = out.fuselage_torque_body;
     for (std::size_t i = 0; i < rotors; ++i) {
       const Eigen::Vector3d axis = vehicle_.rotors[i].axis;
-      const Eigen::Vector3d hub_m = hub_L_[i] * scales.length_m;
+      const Eigen::Vector3d hub_m = sliding_.rotating_zones()[i].axis_point * scales.length_m;  // [L] -> [m]
       out.rotor_thrust_N[i] = rotor_force_body[i].dot(axis);
       // Torque about the hub along the spin: the fluid resists the spin, so minus that.
       const Eigen::Vector3d about_hub = out.rotor_torque_body[i] - hub_m.cross(rotor_force_body[i]);
@@ -173,7 +171,6 @@ class ResolvedSolver {
   cfd::Solver solver_;
   std::vector<std::size_t> walls_;
   std::vector<std::string> wall_names_;
-  std::vector<Eigen::Vector3d> hub_L_;  // [L] hub centres, body axes
   std::unique_ptr<cfd::SnapshotWriter> snapshots_;
 };
 
