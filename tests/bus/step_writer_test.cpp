@@ -57,6 +57,14 @@ class Peer {
     return s;
   }
   void signal(int sig) const { kill(pid_, sig); }
+  // kill() returns before every thread of the peer has stopped (one may still answer the
+  // writer), so wait until the kernel reports the whole process stopped.
+  void stop() const {
+    kill(pid_, SIGSTOP);
+    int status = 0;
+    while (waitpid(pid_, &status, WUNTRACED) == pid_ && !WIFSTOPPED(status)) {
+    }
+  }
   int wait() {
     int status = 0;
     waitpid(pid_, &status, 0);
@@ -91,7 +99,7 @@ TEST_P(StepWriterAgainstAStoppedReader, DeliversEveryStepOnceTheReaderResumes) {
   auto participant = bus::make_participant(options(vendor, domain));
   bus::StepWriter<msg::VehicleState> writer(*participant, "dynamics", bus::RoleTimeouts{});
   wait_until_matched(writer);
-  peer.signal(SIGSTOP);
+  peer.stop();
   std::thread resume([&] {
     std::this_thread::sleep_for(1s);  // long enough for all steps to go out ungated
     peer.signal(SIGCONT);
@@ -114,10 +122,8 @@ TEST_P(StepWriterAgainstAStoppedReader, RefusesToGoOnWhenTheReaderNeverAcknowled
   timeouts.match = 500ms;
   bus::StepWriter<msg::VehicleState> writer(*participant, "dynamics", timeouts);
   wait_until_matched(writer);
-  // Let the reliable handshake finish too: a writer that has not yet heard from the reader
-  // does not count it among those that must acknowledge (Cyclone, on a loaded machine).
-  std::this_thread::sleep_for(300ms);
-  peer.signal(SIGSTOP);
+  // Stopped at once, maybe before it has discovered the writer at all.
+  peer.stop();
   try {
     writer.write(test::sample_state(0));
     FAIL() << "the first step went out unacknowledged";
