@@ -49,8 +49,10 @@ int main(int argc, char** argv) {
   std::vector<double> speeds(vehicle.rotors.size(), hover);
   const fluid::BodyMotion still;
   const auto t1 = std::chrono::steady_clock::now();
+  double interface_s = 0.0;
   for (int n = 0; n < steps; ++n) {
     const fluid::AeroLoads l = flow.step(still, speeds, scenario.time_step_s);
+    interface_s += flow.last_interface_update_s();
     double thrust = 0.0;
     for (double t : l.rotor_thrust_N) thrust += t;
     std::fprintf(stderr, "step %3d  t %.4f s  lift %9.1f N  rotor thrust %9.1f N  rotor 0 %7.1f N %6.1f N m  inner %d  residual %.2e -> %.2e\n",
@@ -66,10 +68,10 @@ int main(int argc, char** argv) {
   const double flight_steps = scenario.end_time_s / scenario.time_step_s;
   const double flight_minutes = (flight_steps + 100) * per_step / 60.0;
   std::printf("{\"bench\":\"resolved\",\"cells\":%zu,\"threads\":%d,\"inner_iterations_per_step\":%d,"
-              "\"wall_per_step_s\":%.4f,\"us_per_cell_inner_iteration\":%.3f,\"setup_s\":%.2f,"
+              "\"wall_per_step_s\":%.4f,\"interface_update_per_step_s\":%.4f,\"us_per_cell_inner_iteration\":%.3f,\"setup_s\":%.2f,"
               "\"estimated_turn_flight_min\":%.1f}\n",
-              flow.cell_count(), omp_get_max_threads(), options.inner_iterations, per_step,
-              1e6 * per_step / options.inner_iterations / static_cast<double>(flow.cell_count()), setup_s, flight_minutes);
+              flow.cell_count(), omp_get_max_threads(), options.inner_iterations, per_step, interface_s / steps,
+              1e6 * (per_step - interface_s / steps) / options.inner_iterations / static_cast<double>(flow.cell_count()), setup_s, flight_minutes);
   std::fprintf(stderr, "bench_resolved: %.3f s per physical step; the whole turning flight (%.0f steps + 100 of spin-up) ~%.0f min\n",
                per_step, flight_steps, flight_minutes);
 }

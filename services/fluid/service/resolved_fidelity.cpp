@@ -217,6 +217,7 @@ fluid::AeroLoads ResolvedFlow::step(const fluid::BodyMotion& motion, std::span<c
   last_iterations_ = report.iterations;
   last_residual_initial_ = report.first_residual;
   last_residual_final_ = report.last_residual;
+  last_interface_update_s_ = report.interface_update_s;
   if (!spinning_up_) {
     ++steps_;  // flight steps: the snapshot cadence counts from the release
     write_snapshot_if_due();

@@ -70,6 +70,7 @@ class ResolvedFlow {
   int last_inner_iterations() const { return last_iterations_; }
   double last_residual_initial() const { return last_residual_initial_; }
   double last_residual_final() const { return last_residual_final_; }
+  double last_interface_update_s() const { return last_interface_update_s_; }  // [s] wall
   std::size_t cell_count() const;
   double time_s() const;
 
@@ -83,6 +84,7 @@ class ResolvedFlow {
   bool spinning_up_ = false;
   int last_iterations_ = 0;
   double last_residual_initial_ = 0.0, last_residual_final_ = 0.0;
+  double last_interface_update_s_ = 0.0;
 };
 
 }  // namespace flight::fluid_service

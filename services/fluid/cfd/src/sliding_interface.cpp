@@ -589,35 +589,70 @@ struct RawPiece {
 // about 2,000 faces and Jacobi-CG needed about 1,800 iterations per right-hand side to reach
 // round-off, some 1.4 s per step for the eight rotors; the factorisation of these
 // planar-graph matrices costs a few milliseconds.
+//
+// Grounded nodes are rows of the identity (their lambda is 0), so the matrix falls apart into
+// the components that edges between free nodes join; each is factorised on its own, in
+// parallel (one matrix of the whole interface cost 17 ms a step on the coarse vehicle mesh).
 void solve_laplacian(const std::vector<RawPiece>& edges, const std::vector<char>& grounded,
                      std::array<std::vector<double>, 4>& rhs_to_solution) {
-  const Eigen::Index n = static_cast<Eigen::Index>(grounded.size());
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(edges.size() * 4 + grounded.size());
+  const std::size_t n = grounded.size();
+  DisjointSets joined(n);
+  for (const RawPiece& e : edges)
+    if (!grounded[static_cast<std::size_t>(e.from)] && !grounded[static_cast<std::size_t>(e.to)])
+      joined.unite(static_cast<std::size_t>(e.from), static_cast<std::size_t>(e.to));
+  // Components in order of their first node; each node's place in its component.
+  std::vector<int> component_of(n, -1);
+  std::vector<Eigen::Index> local(n, 0);
+  std::vector<std::vector<std::size_t>> members;
+  std::vector<int> component_of_root(n, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (grounded[i]) continue;
+    int& c = component_of_root[joined.find(i)];
+    if (c < 0) {
+      c = static_cast<int>(members.size());
+      members.emplace_back();
+    }
+    component_of[i] = c;
+    local[i] = static_cast<Eigen::Index>(members[static_cast<std::size_t>(c)].size());
+    members[static_cast<std::size_t>(c)].push_back(i);
+  }
+  std::vector<std::vector<Eigen::Triplet<double>>> entries(members.size());
   for (const RawPiece& e : edges) {
-    const Eigen::Index u = e.from, v = e.to;
-    const bool free_u = !grounded[static_cast<std::size_t>(u)], free_v = !grounded[static_cast<std::size_t>(v)];
-    if (free_u) entries.emplace_back(u, u, e.weight);
-    if (free_v) entries.emplace_back(v, v, e.weight);
+    const std::size_t u = static_cast<std::size_t>(e.from), v = static_cast<std::size_t>(e.to);
+    const bool free_u = !grounded[u], free_v = !grounded[v];
+    if (free_u) entries[static_cast<std::size_t>(component_of[u])].emplace_back(local[u], local[u], e.weight);
+    if (free_v) entries[static_cast<std::size_t>(component_of[v])].emplace_back(local[v], local[v], e.weight);
     if (free_u && free_v) {
-      entries.emplace_back(u, v, -e.weight);
-      entries.emplace_back(v, u, -e.weight);
+      auto& list = entries[static_cast<std::size_t>(component_of[u])];
+      list.emplace_back(local[u], local[v], -e.weight);
+      list.emplace_back(local[v], local[u], -e.weight);
     }
   }
-  for (Eigen::Index i = 0; i < n; ++i)
-    if (grounded[static_cast<std::size_t>(i)]) entries.emplace_back(i, i, 1.0);
-  Eigen::SparseMatrix<double> laplacian(n, n);
-  laplacian.setFromTriplets(entries.begin(), entries.end());
-  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factor(laplacian);
-  if (factor.info() != Eigen::Success) throw std::runtime_error("sliding interfaces: the overlap graph's Laplacian did not factorise");
-  for (std::vector<double>& values : rhs_to_solution) {
-    Eigen::VectorXd b = Eigen::Map<const Eigen::VectorXd>(values.data(), n);
-    for (Eigen::Index i = 0; i < n; ++i)
-      if (grounded[static_cast<std::size_t>(i)]) b[i] = 0.0;
-    Eigen::VectorXd x = factor.solve(b);
-    x += factor.solve(b - laplacian * x);
-    std::copy(x.data(), x.data() + n, values.begin());
+  for (std::size_t i = 0; i < n; ++i)
+    if (grounded[i])
+      for (std::vector<double>& values : rhs_to_solution) values[i] = 0.0;
+  const int components = static_cast<int>(members.size());
+  bool failed = false;
+#pragma omp parallel for schedule(dynamic) reduction(|| : failed)
+  for (int c = 0; c < components; ++c) {
+    const std::vector<std::size_t>& nodes = members[static_cast<std::size_t>(c)];
+    const Eigen::Index size = static_cast<Eigen::Index>(nodes.size());
+    Eigen::SparseMatrix<double> laplacian(size, size);
+    laplacian.setFromTriplets(entries[static_cast<std::size_t>(c)].begin(), entries[static_cast<std::size_t>(c)].end());
+    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factor(laplacian);
+    if (factor.info() != Eigen::Success) {
+      failed = true;
+      continue;
+    }
+    for (std::vector<double>& values : rhs_to_solution) {
+      Eigen::VectorXd b(size);
+      for (Eigen::Index i = 0; i < size; ++i) b[i] = values[nodes[static_cast<std::size_t>(i)]];
+      Eigen::VectorXd x = factor.solve(b);
+      x += factor.solve(b - laplacian * x);
+      for (Eigen::Index i = 0; i < size; ++i) values[nodes[static_cast<std::size_t>(i)]] = x[i];
+    }
   }
+  if (failed) throw std::runtime_error("sliding interfaces: the overlap graph's Laplacian did not factorise");
 }
 
 // The pair of faces, one from each list and on different zones, whose centroids are nearly the
@@ -660,6 +695,7 @@ void SlidingMesh::update_interfaces(const Vec3& velocity, const Vec3& angular_ve
     throw std::invalid_argument("SlidingMesh::update_interfaces: one grid speed per face expected");
   const Surfaces& s = *surfaces_;
   // Grid speeds: the domain's rigid motion plus the zone's own rotation.
+#pragma omp parallel for schedule(static)
   for (Index f = 0; f < faces; ++f) {
     const Vec3& x = mesh_.face_centroid[f];
     Vec3 grid_velocity = velocity + angular_velocity.cross(x);
@@ -668,26 +704,36 @@ void SlidingMesh::update_interfaces(const Vec3& velocity, const Vec3& angular_ve
     face_grid_speed[f] = grid_velocity.dot(mesh_.face_area_vector[f].normalized());
   }
 
-  // Graph nodes: the interface faces of every surface, side A then side B.
-  std::vector<Index> face_of_node, zone_of_node;
-  std::vector<Demand> demand;
-  std::vector<double> surface_area;  // of each node's polygon on the common surface
-  std::vector<double> sliver_bound;  // largest_rim_sliver of each node's polygon
-  std::vector<RawPiece> edges;
-  double total_face_area = 0.0;
-  for (const SurfaceOfRevolution& surface : s.list) {
-    const Index base = static_cast<Index>(face_of_node.size());
+  // Graph nodes: the interface faces of every surface, side A then side B. The surfaces are
+  // clipped in parallel (each fills its own slice of the node arrays and its own edge list),
+  // then their edges are joined in surface order, so the result does not depend on threads.
+  std::vector<Index> surface_base(s.list.size() + 1, 0);
+  for (std::size_t k = 0; k < s.list.size(); ++k)
+    surface_base[k + 1] = surface_base[k] + static_cast<Index>(s.list[k].faces[0].size() + s.list[k].faces[1].size());
+  const std::size_t node_count = static_cast<std::size_t>(surface_base.back());
+  std::vector<Index> face_of_node(node_count), zone_of_node(node_count);
+  std::vector<Demand> demand(node_count);
+  std::vector<double> surface_area(node_count);  // of each node's polygon on the common surface
+  std::vector<double> sliver_bound(node_count);  // largest_rim_sliver of each node's polygon
+  std::vector<std::vector<RawPiece>> surface_edges(s.list.size());
+  const int surface_count = static_cast<int>(s.list.size());
+#pragma omp parallel for schedule(dynamic)
+  for (int surface_index = 0; surface_index < surface_count; ++surface_index) {
+    const SurfaceOfRevolution& surface = s.list[static_cast<std::size_t>(surface_index)];
+    std::vector<RawPiece>& edges = surface_edges[static_cast<std::size_t>(surface_index)];
+    const Index base = surface_base[static_cast<std::size_t>(surface_index)];
+    Index node = base;
     std::array<std::vector<Polygon>, 2> polygons;
     for (int side = 0; side < 2; ++side)
       for (const Index f : surface.faces[static_cast<std::size_t>(side)]) {
-        face_of_node.push_back(f);
-        zone_of_node.push_back(s.face_zone[f]);
+        const std::size_t i = static_cast<std::size_t>(node++);
+        face_of_node[i] = f;
+        zone_of_node[i] = s.face_zone[f];
         const Vec3& area = mesh_.face_area_vector[f];
-        demand.push_back(Demand(area.x(), area.y(), area.z(), face_grid_speed[f] * area.norm()));
-        total_face_area += area.norm();
+        demand[i] = Demand(area.x(), area.y(), area.z(), face_grid_speed[f] * area.norm());
         polygons[static_cast<std::size_t>(side)].push_back(surface_polygon(mesh_, surface, f));
-        surface_area.push_back(signed_area(polygons[static_cast<std::size_t>(side)].back()));
-        sliver_bound.push_back(largest_rim_sliver(polygons[static_cast<std::size_t>(side)].back(), surface.cylinder));
+        surface_area[i] = signed_area(polygons[static_cast<std::size_t>(side)].back());
+        sliver_bound[i] = largest_rim_sliver(polygons[static_cast<std::size_t>(side)].back(), surface.cylinder);
       }
     const Index side_b_base = base + static_cast<Index>(surface.faces[0].size());
     std::vector<Box2> boxes;
@@ -730,6 +776,10 @@ void SlidingMesh::update_interfaces(const Vec3& velocity, const Vec3& angular_ve
       }
     }
   }
+  std::vector<RawPiece> edges;
+  for (std::vector<RawPiece>& list : surface_edges) edges.insert(edges.end(), list.begin(), list.end());
+  double total_face_area = 0.0;
+  for (const Index f : face_of_node) total_face_area += mesh_.face_area_vector[f].norm();
   const std::size_t nodes = face_of_node.size();
   const std::size_t real_pieces = edges.size();
   // A face whose uncovered part exceeds twice the largest rim sliver borders a part of the

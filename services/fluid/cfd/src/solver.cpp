@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -98,9 +99,12 @@ void Solver::refresh_sliding_geometry() {
   const Index cells = mesh_.cell_count();
   sliding_->update_interfaces(frame_velocity_, frame_angular_velocity_, grid_speed_normal_);
   // Faces and stencils of the rotating cells turn with them.
-  for (Index f = 0; f < mesh_.face_count(); ++f)
+  const Index faces = mesh_.face_count();
+#pragma omp parallel for schedule(static)
+  for (Index f = 0; f < faces; ++f)
     if (sliding_->rotating_zone_of_cell(mesh_.face_owner[f]) >= 0)
       geometry_.unit_normal[f] = mesh_.face_area_vector[f] / geometry_.area[f];
+#pragma omp parallel for schedule(static)
   for (Index c = 0; c < cells; ++c) {
     const int z = sliding_->rotating_zone_of_cell(c);
     if (z < 0) continue;
@@ -159,7 +163,10 @@ void Solver::recompute_interface_least_squares() {
   // mean of the cells across (value and centroid), so a linear field is fitted exactly across
   // the interface as inside a zone. A face with nothing across (a gap in the interface) takes
   // the cell's own value at the mirror point, as a wall would.
-  for (const Index c : interface_cells_) {
+  const Index count = static_cast<Index>(interface_cells_.size());
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < count; ++i) {
+    const Index c = interface_cells_[static_cast<std::size_t>(i)];
     const Index begin = stencil_.offset[c], end = stencil_.offset[c + 1];
     std::vector<Vec3> offset(static_cast<std::size_t>(end - begin));
     Eigen::Matrix3d normal_matrix = Eigen::Matrix3d::Zero();
@@ -423,15 +430,19 @@ IterationReport Solver::step(double dt) {
   if (config_.time_mode != TimeMode::dual_time_bdf2)
     throw std::logic_error("Solver::step needs TimeMode::dual_time_bdf2; use iterate_steady");
   const BackwardDifference bdf = backward_difference(dt, previous_dt_, completed_steps_ > 0);
+  const auto interface_start = std::chrono::steady_clock::now();
   if (sliding_ != nullptr) {
     // The zones turn to their place at the end of the step (the BDF2 step is implicit).
     sliding_->rotate(dt);
     refresh_sliding_geometry();
   }
+  const double interface_update_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - interface_start).count();
   q_nm1_.swap(q_n_);
   q_n_ = q_;  // q^n, and the initial guess of q^(n+1)
-  const IterationReport report =
+  IterationReport report =
       pseudo_time_march(bdf, config_.min_inner_iterations, config_.max_inner_iterations, config_.inner_residual_drop);
+  report.interface_update_s = interface_update_s;
   previous_dt_ = dt;
   ++completed_steps_;
   time_ += dt;

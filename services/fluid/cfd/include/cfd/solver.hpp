@@ -54,6 +54,7 @@ struct IterationReport {
   double first_residual = 0.0;   // RMS of the unsteady density residual, first iteration
   double last_residual = 0.0;    // ... last iteration
   bool converged = false;        // the residual fell by the requested factor
+  double interface_update_s = 0.0;  // [s] wall time of this step's sliding-interface update
 };
 
 // Pressure force and torque of a patch: sum over its faces of p_w A n (n out of the fluid,
