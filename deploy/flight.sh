@@ -2,13 +2,14 @@
 # Flies a scenario with the services as separate processes over DDS (DESIGN.md section 2):
 # dynamics, autopilot, fluid, the flight monitor and the MCAP recorder. Sets the project up first.
 #
-#   deploy/flight.sh [--scenario FILE] [--fidelity bemt|resolved] [--end-time S] [--out DIR]
+#   deploy/flight.sh [--scenario FILE] [--fidelity resolved|bemt] [--end-time S] [--out DIR]
 #                    [--dds fastdds|cyclone] [--dds-fluid V] [--dds-dynamics V]
 #                    [--dds-autopilot V] [--dds-monitor V] [--domain ID|auto] [--no-setup] [--quiet]
 #                    [--autopilot-config FILE] [--external-autopilot] [--match-timeout S]
 #                    [--secure] [--checkpoint-every STEPS] [--resume] [--supervise]
 #                    [--max-restarts N] [--mesh-preset coarse|medium|paper] [--mesh-dir DIR]
 #                    [--spin-up S] [--inner-iterations N] [--snapshot-every STEPS]
+#                    [--rotor-plant FILE|bemt] [--no-compare]
 #
 # --external-autopilot starts everything but the built-in autopilot and waits (up to
 # --match-timeout, default 300 s then) for any DDS participant that publishes RotorCommand:
@@ -34,10 +35,16 @@
 # up to --max-restarts times (default 3). The logs of a failed attempt are kept as
 # <role>.attemptN.log.
 #
-# --fidelity resolved (the paper's Euler CFD) flies on the meshes in --mesh-dir (default
-# meshes/<vehicle>-<preset>, made with flight_mesh from --mesh-preset, default coarse, if
-# absent); the vehicle is held for --spin-up seconds (default 0.1) while the rotors spin up to
-# the hover speed; --snapshot-every writes field snapshots (VTU/PVD) into OUT/snapshots.
+# --fidelity resolved (the default: the paper's Euler CFD) flies on the meshes in --mesh-dir
+# (default meshes/<vehicle>-<preset>, made with flight_mesh from --mesh-preset, default coarse,
+# if absent) with --inner-iterations pseudo-time iterations per step (default 1); the vehicle is
+# held for --spin-up seconds (default 1.0) while the rotors spin up to the hover speed;
+# --snapshot-every writes field snapshots (VTU/PVD) into OUT/snapshots. The autopilot designs
+# its gains on --rotor-plant (default vehicles/sd03_propeller_rig_coarse.json: K_T, K_A and the
+# hover speed that fluid_rig measured on the coarse mesh; "bemt": the bemt model's), and the
+# fluid spins up to that hover speed. After the flight the bemt fidelity flies the same scenario
+# into OUT/bemt and the two summaries are compared (--no-compare: not).
+# --fidelity bemt is the reduced-order model (blade elements, momentum inflow): seconds.
 #
 # Everything the flight writes goes to --out (default flights/<scenario>-<fidelity>):
 # history.csv, summary.json, flight.mcap (every message), report/ (figures and numbers from
@@ -47,7 +54,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${FLIGHT_BUILD_DIR:-$here/build}"
 
 scenario="$here/scenarios/turn.json"
-fidelity=bemt
+fidelity=resolved
 end_time=""
 out=""
 vendor_all="${FLIGHT_DDS_VENDOR:-fastdds}"
@@ -68,6 +75,10 @@ mesh_preset=coarse
 mesh_dir=""
 fluid_flags=()
 snapshot_every=0
+spin_up=""
+inner_iterations=""
+rotor_plant=""
+compare=1
 while (($#)); do
   case "$1" in
     --scenario) scenario="$2"; shift 2 ;;
@@ -93,14 +104,26 @@ while (($#)); do
     --max-restarts) max_restarts="$2"; shift 2 ;;
     --mesh-preset) mesh_preset="$2"; shift 2 ;;
     --mesh-dir) mesh_dir="$2"; shift 2 ;;
-    --spin-up) fluid_flags+=(--spin-up "$2"); shift 2 ;;
-    --inner-iterations) fluid_flags+=(--inner-iterations "$2"); shift 2 ;;
+    --spin-up) spin_up="$2"; shift 2 ;;
+    --inner-iterations) inner_iterations="$2"; shift 2 ;;
+    --rotor-plant) rotor_plant="$2"; shift 2 ;;
+    --no-compare) compare=0; shift ;;
     --snapshot-every) snapshot_every="$2"; shift 2 ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d'; exit 0 ;;
     *) echo "flight.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
 [[ -f "$scenario" ]] || { echo "flight.sh: scenario file not found: $scenario" >&2; exit 2; }
+[[ "$fidelity" == resolved || "$fidelity" == bemt ]] || { echo "flight.sh: --fidelity must be resolved or bemt, got '$fidelity'" >&2; exit 2; }
+if [[ "$fidelity" == resolved ]]; then
+  rotor_plant="${rotor_plant:-$here/vehicles/sd03_propeller_rig_coarse.json}"
+  fluid_flags+=(--spin-up "${spin_up:-1.0}" --inner-iterations "${inner_iterations:-1}")
+else
+  [[ -z "$spin_up$inner_iterations" ]] || { echo "flight.sh: --spin-up and --inner-iterations are options of --fidelity resolved" >&2; exit 2; }
+  compare=0
+fi
+[[ "$rotor_plant" == bemt ]] && rotor_plant=""
+[[ -z "$rotor_plant" || -f "$rotor_plant" ]] || { echo "flight.sh: --rotor-plant: file not found: $rotor_plant" >&2; exit 2; }
 [[ "$checkpoint_every" =~ ^[0-9]+$ ]] || { echo "flight.sh: --checkpoint-every must be a number of steps, got '$checkpoint_every'" >&2; exit 2; }
 [[ "$max_restarts" =~ ^[0-9]+$ ]] || { echo "flight.sh: --max-restarts must be a number, got '$max_restarts'" >&2; exit 2; }
 [[ -n "$supervise" ]] || { [[ "$fidelity" == resolved ]] && supervise=1 || supervise=0; }
@@ -165,6 +188,7 @@ common=(--scenario "$scenario" --fidelity "$fidelity" --domain "$domain")
 [[ -z "$match_timeout" && "$fidelity" == resolved ]] && match_timeout=3600
 [[ -n "$match_timeout" ]] && common+=(--match-timeout "$match_timeout")
 [[ -n "$autopilot_config" ]] && common+=(--autopilot-config "$autopilot_config")
+[[ -n "$rotor_plant" ]] && common+=(--rotor-plant "$rotor_plant")
 
 # DDS Security: one identity per role (README "DDS Security"); an unsecured flight never
 # inherits a security folder from the environment.
@@ -305,4 +329,15 @@ if [[ -f "$out/flight.mcap" ]]; then
   rm -rf "$out/report"
   "$build/services/recorder/flight_report" "$out/flight.mcap" --out "$out/report" --scenario "$scenario" \
     || { echo "flight.sh: the flight report failed (see above); the flight itself is in $out" >&2; exit 1; }
+fi
+# The same scenario with the bemt fidelity, and the two side by side (README "Resolved CFD").
+if (( compare )); then
+  bemt_flags=(--no-setup --quiet --fidelity bemt --scenario "$scenario" --out "$out/bemt" --dds "$vendor_all"
+              --checkpoint-every 0)
+  [[ -n "$end_time" ]] && bemt_flags+=(--end-time "$end_time")
+  if "$0" "${bemt_flags[@]}" > "$out/bemt.log" 2>&1; then
+    "$here/deploy/compare_flights.py" "$out/summary.json" "$out/bemt/summary.json" | tee "$out/comparison.txt"
+  else
+    echo "flight.sh: the bemt flight for the comparison failed, see $out/bemt.log" >&2
+  fi
 fi

@@ -4,6 +4,7 @@ add_executable(common_tests
   solid_geometry.hpp
   json_config_test.cpp
   mass_properties_test.cpp
+  rotor_plant_test.cpp
   vehicle_file_test.cpp)
 target_link_libraries(common_tests PRIVATE flight_common GTest::gtest_main)
 target_compile_definitions(common_tests PRIVATE FLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

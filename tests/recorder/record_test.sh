@@ -15,7 +15,7 @@ fail() { echo "FAILED: $*" >&2; exit 1; }
 command -v node >/dev/null || { echo "SKIPPED: node is not installed"; exit 77; }
 [[ -d "$js/node_modules/@mcap/core" && -d "$js/node_modules/@foxglove/omgidl-serialization" ]] \
   || { echo "SKIPPED: run 'npm ci --prefix tests/recorder/js' first"; exit 77; }
-fly() { "$here/deploy/flight.sh" --no-setup --quiet "$@"; }
+fly() { "$here/deploy/flight.sh" --no-setup --quiet --fidelity bemt "$@"; }  # bemt unless a test says resolved
 check() { node "$js/check_mcap.js" "$@"; }
 
 case "$1" in
@@ -27,7 +27,8 @@ case "$1" in
     "$build/services/fluid/mesh_tool/flight_mesh" --vehicle "$here/vehicles/sd03.json" --no-mass-properties \
       --preset coarse --blade-size 0.07 --hub-size 0.07 --interface-size 0.3 --fuselage-size 0.5 \
       --farfield-size 20 --output "$work/mesh" > "$work/mesh.log" 2>&1 || fail "flight_mesh: $(tail -5 "$work/mesh.log")"
-    fly --domain 157 --fidelity resolved --mesh-dir "$work/mesh" --end-time 0.004 --spin-up 0.002 \
+    # (the bemt flight of the comparison takes the first free domain of FLIGHT_DDS_DOMAINS)
+    FLIGHT_DDS_DOMAINS=158-158 fly --domain 157 --fidelity resolved --mesh-dir "$work/mesh" --end-time 0.004 --spin-up 0.002 \
         --inner-iterations 2 --snapshot-every 2 --out "$work/r" || fail "the resolved flight failed"
     check "$work/r/flight.mcap" --series > "$work/r.json" || fail "the JS reader refused the recording"
     /usr/bin/python3 - "$work/r.json" "$work/r/history.csv" "$work/r/snapshots/flow.pvd" <<'PY'
@@ -59,11 +60,20 @@ print("resolved: lift %.0f N, thrust per rotor %.0f..%.0f N, yaw %.1f N m, resid
       (loads["force"][1], min(thrust), max(thrust), loads["torque"][1], fluid["residual_initial"], fluid["residual_final"]))
 PY
     ls "$work/r/snapshots" | grep -q "flow_wall_000001.vtu" || fail "no wall snapshot"
+    # The rig's plant (the default for resolved): the autopilot designs on it and the fluid
+    # spins up to its hover speed, 222.0 rad/s for sd03's 3,923 N on eight rotors (the line of
+    # slope K_T = 3.645 N s/rad through the rig's mean point, 446.5 N at 210 rad/s).
+    grep -q "autopilot: plant from .*sd03_propeller_rig_coarse.json: K_T 3.645 N s/rad, K_A 1.226 N m s/rad, hover 222.0 rad/s" \
+      "$work/r/autopilot.log" || fail "the autopilot did not take the rig's plant: $(cat "$work/r/autopilot.log")"
+    grep -q "spin-up 0.002 s to 222.0 rad/s" "$work/r/fluid.log" || fail "the fluid did not spin up to the rig's hover speed"
+    # And the bemt flight of the same scenario beside it.
+    grep -E -q "^ +resolved +bemt$" "$work/r/comparison.txt" && grep -E -q "^flight time \[s\] +0.00 +0.00$" "$work/r/comparison.txt" \
+      || fail "no comparison with the bemt flight: $(cat "$work/r/comparison.txt" "$work/r/bemt.log" 2>&1 | tail -20)"
     # Issue 6: a resolved flight resumed from a checkpoint equals the uninterrupted one, bit for
     # bit. The flight of 6 steps saves every 2; the same flight stopped at step 4 is resumed
     # from its step-2 checkpoint (flow field, BDF2 history, zone angles) and flown to step 6.
     resolved=(--domain 157 --fidelity resolved --mesh-dir "$work/mesh" --spin-up 0.002 --inner-iterations 2
-              --checkpoint-every 2)
+              --checkpoint-every 2 --no-compare)
     fly "${resolved[@]}" --end-time 0.006 --out "$work/whole" || fail "the 6-step resolved flight failed"
     fly "${resolved[@]}" --end-time 0.004 --out "$work/parts" || fail "the 4-step resolved flight failed"
     for role in dynamics autopilot fluid monitor recorder; do rm -f "$work/parts/checkpoints/$role/4.json"*; done

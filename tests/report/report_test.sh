@@ -14,7 +14,7 @@ case_name="$1" flight="$2"
 case "$case_name" in
   fly_turn)
     rm -rf "$flight"
-    "$here/deploy/flight.sh" --no-setup --quiet --domain 165 --out "$flight" \
+    "$here/deploy/flight.sh" --no-setup --quiet --fidelity bemt --domain 165 --out "$flight" \
       || fail "the flight (or its report) failed"
     ;;
   report_radius_equals_monitor_radius)

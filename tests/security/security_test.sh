@@ -11,7 +11,7 @@ cleanup() {
   rm -rf "$work"
 }
 trap cleanup EXIT
-fly() { "$here/deploy/flight.sh" --no-setup --quiet "$@"; }
+fly() { "$here/deploy/flight.sh" --no-setup --quiet --fidelity bemt "$@"; }  # bemt unless a test says resolved
 fail() { echo "FAILED: $*" >&2; exit 1; }
 intruder="${FLIGHT_INTRUDER:?FLIGHT_INTRUDER: the intruder program}"
 end_time=3  # [s] of simulation: 3000 steps

@@ -2,6 +2,7 @@
 
 #include "bemt/bemt_model.hpp"
 #include "flight/json_config.hpp"
+#include "flight/rotor_plant.hpp"
 #include "flight/scenario.hpp"
 #include "flight/vehicle.hpp"
 #include "service/convert.hpp"
@@ -30,12 +31,19 @@ class BemtFidelity final : public Fidelity {
 // vehicle is held while its rotors spin up to the hover speed before the first step.
 class ResolvedFidelity : public Fidelity {
  public:
-  ResolvedFidelity(const Vehicle& vehicle, const Scenario& scenario, const ResolvedOptions& options)
+  // The spin-up ends at the hover speed the autopilot trims to: the rig's (rotor_plant_path)
+  // or the bemt model's.
+  ResolvedFidelity(const Vehicle& vehicle, const Scenario& scenario, const ResolvedOptions& options,
+                   const std::string& rotor_plant_path)
       : flow_(vehicle, scenario, options) {
-    const bemt::BemtModel rotor_model(vehicle, scenario.air_density_kg_m3);
-    const double hover_speed = bemt::hover_trim(rotor_model, vehicle.mass_properties.mass_kg * scenario.gravity_m_s2).speed_rad_s;
-    std::fprintf(stderr, "fluid: resolved CFD on %zu cells from %s; spin-up %.3f s to %.1f rad/s (bemt hover trim)\n",
-                 flow_.cell_count(), options.mesh_dir.c_str(), options.spin_up_s, hover_speed);
+    const double weight_N = vehicle.mass_properties.mass_kg * scenario.gravity_m_s2;
+    const double hover_speed =
+        rotor_plant_path.empty()
+            ? bemt::hover_trim(bemt::BemtModel(vehicle, scenario.air_density_kg_m3), weight_N).speed_rad_s
+            : load_rotor_plant(rotor_plant_path, weight_N, vehicle.rotors.size()).hover_speed_rad_s;
+    std::fprintf(stderr, "fluid: resolved CFD on %zu cells from %s; spin-up %.3f s to %.1f rad/s (%s hover trim)\n",
+                 flow_.cell_count(), options.mesh_dir.c_str(), options.spin_up_s, hover_speed,
+                 rotor_plant_path.empty() ? "bemt" : rotor_plant_path.c_str());
     if (options.spin_up_s > 0.0) flow_.spin_up(hover_speed, options.spin_up_s, scenario.time_step_s);
     dt_s_ = scenario.time_step_s;
   }
@@ -67,7 +75,7 @@ std::unique_ptr<Fidelity> make_fidelity(const service::ServiceOptions& o, const 
   if (o.fidelity == "resolved") {
     if (resolved.mesh_dir.empty())
       throw ConfigError("--fidelity resolved needs --mesh-dir (the output folder of flight_mesh)");
-    return std::make_unique<ResolvedFidelity>(vehicle, scenario, resolved);
+    return std::make_unique<ResolvedFidelity>(vehicle, scenario, resolved, o.rotor_plant_path);
   }
   throw ConfigError("--fidelity " + o.fidelity + ": expected bemt or resolved");
 }

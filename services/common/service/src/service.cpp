@@ -39,6 +39,9 @@ void add_service_flags(CLI::App& app, ServiceOptions& o) {
   app.add_option("--scenario", o.scenario_path, "scenario JSON file")->capture_default_str();
   app.add_option("--vehicle", o.vehicle_path, "vehicle JSON file")->capture_default_str();
   app.add_option("--autopilot-config", o.autopilot_path, "autopilot gains JSON file")->capture_default_str();
+  app.add_option("--rotor-plant", o.rotor_plant_path,
+                 "rig result (fluid_rig --out) whose K_T, K_A and hover speed replace the bemt model's in the "
+                 "autopilot's gain design and the fluid's spin-up speed (default: the bemt linearisation)");
   app.add_option("--fidelity", o.fidelity, "fluid fidelity: bemt or resolved")
       ->check(CLI::IsMember({"bemt", "resolved"}))
       ->capture_default_str();

@@ -22,6 +22,7 @@ struct ServiceOptions {
   std::string scenario_path;
   std::string vehicle_path;
   std::string autopilot_path;
+  std::string rotor_plant_path;    // rig K_T, K_A, hover speed (flight/rotor_plant.hpp); "" = bemt's
   std::string fidelity = "bemt";
   double end_time_s = -1.0;        // [s] overrides the scenario's end time when >= 0
   int observers = 0;               // extra subscribers (the recorder) every writer waits for
