@@ -24,10 +24,12 @@ run lockstep "$here/bench/lockstep/lockstep_bench.sh"
 run mesh "$build/bench/cfd_mesh/cfd_mesh_bench"
 run solver "$build/bench/cfd/bench_solver"
 # The resolved fidelity on the coarse sd03 mesh (made once into meshes/, as flight.sh does):
-# wall time per physical step at 3 inner iterations, and the turning flight's estimated time.
+# wall time per physical step (and its interface update) at the flight's 1 inner iteration and
+# at 3, and the turning flight's estimated time (flight.sh's 1 s spin-up included).
 if [[ -z "$only" || "$only" == resolved ]]; then
   mesh="$here/meshes/sd03-coarse"
   [[ -f "$mesh/fuselage_zone.msh" ]] || "$build/services/fluid/mesh_tool/flight_mesh" --vehicle "$here/vehicles/sd03.json" \
     --preset coarse --output "$mesh" >&2
+  run resolved "$build/bench/resolved/bench_resolved" "$mesh" 20 1 1.0
   run resolved "$build/bench/resolved/bench_resolved" "$mesh" 10 3 1.0
 fi

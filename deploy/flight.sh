@@ -42,7 +42,9 @@
 # --snapshot-every writes field snapshots (VTU/PVD) into OUT/snapshots. The autopilot designs
 # its gains on --rotor-plant (default vehicles/sd03_propeller_rig_coarse.json: K_T, K_A and the
 # hover speed that fluid_rig measured on the coarse mesh; "bemt": the bemt model's), and the
-# fluid spins up to that hover speed. After the flight the bemt fidelity flies the same scenario
+# fluid spins up to that hover speed. Its default scenario is scenarios/turn_pitch25.json (the
+# paper's turn with the pitch limited to 25 deg instead of 15: on the coarse mesh the airframe's
+# drag keeps the vehicle below 60 km/h at 15 deg). After the flight the bemt fidelity flies the same scenario
 # into OUT/bemt and the two summaries are compared (--no-compare: not).
 # --fidelity bemt is the reduced-order model (blade elements, momentum inflow): seconds.
 #
@@ -53,7 +55,7 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${FLIGHT_BUILD_DIR:-$here/build}"
 
-scenario="$here/scenarios/turn.json"
+scenario=""  # default: scenarios/turn_pitch25.json for resolved, scenarios/turn.json for bemt
 fidelity=resolved
 end_time=""
 out=""
@@ -113,6 +115,8 @@ while (($#)); do
     *) echo "flight.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
+[[ "$fidelity" == resolved ]] && scenario="${scenario:-$here/scenarios/turn_pitch25.json}"
+scenario="${scenario:-$here/scenarios/turn.json}"
 [[ -f "$scenario" ]] || { echo "flight.sh: scenario file not found: $scenario" >&2; exit 2; }
 [[ "$fidelity" == resolved || "$fidelity" == bemt ]] || { echo "flight.sh: --fidelity must be resolved or bemt, got '$fidelity'" >&2; exit 2; }
 if [[ "$fidelity" == resolved ]]; then

@@ -66,12 +66,13 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "\n");
   const double per_step = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() / steps;
   const double flight_steps = scenario.end_time_s / scenario.time_step_s;
-  const double flight_minutes = (flight_steps + 100) * per_step / 60.0;
+  constexpr double spin_up_steps = 1000;  // flight.sh's default --spin-up 1.0 s at 1 ms
+  const double flight_minutes = (flight_steps + spin_up_steps) * per_step / 60.0;
   std::printf("{\"bench\":\"resolved\",\"cells\":%zu,\"threads\":%d,\"inner_iterations_per_step\":%d,"
               "\"wall_per_step_s\":%.4f,\"interface_update_per_step_s\":%.4f,\"us_per_cell_inner_iteration\":%.3f,\"setup_s\":%.2f,"
               "\"estimated_turn_flight_min\":%.1f}\n",
               flow.cell_count(), omp_get_max_threads(), options.inner_iterations, per_step, interface_s / steps,
               1e6 * (per_step - interface_s / steps) / options.inner_iterations / static_cast<double>(flow.cell_count()), setup_s, flight_minutes);
-  std::fprintf(stderr, "bench_resolved: %.3f s per physical step; the whole turning flight (%.0f steps + 100 of spin-up) ~%.0f min\n",
-               per_step, flight_steps, flight_minutes);
+  std::fprintf(stderr, "bench_resolved: %.3f s per physical step; the whole turning flight (%.0f steps + %.0f of spin-up) ~%.0f min\n",
+               per_step, flight_steps, spin_up_steps, flight_minutes);
 }

@@ -14,13 +14,15 @@ case "$1" in
     fly --domain 120 --out "$work/turn"
     s="$work/turn/summary.json"
     cat "$s"
-    /usr/bin/python3 - "$s" <<'PY'
+    /usr/bin/python3 - "$s" "$here/scenarios/turn.json" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
+scenario = json.load(open(sys.argv[2]))
+steps = round(scenario["end_time_s"] / scenario["time_step_s"])
 def check(ok, what):
     if not ok:
         sys.exit("FAILED: " + what)
-check(s["steps"] == 25000, "the flight flies every step of the scenario")
+check(s["steps"] == steps, "the flight flies every step of the scenario")
 check(0 < s["time_to_target_speed_s"] < 20, "reaches 60 km/h")
 check(abs(s["peak_roll_deg"] - 30) < 3, "banks to 30 degrees")
 # For this model the turn is coordinated at the flown speed and roll: r = v^2/(g tan(roll)).
@@ -81,13 +83,15 @@ PY
       fail "the flight with the external autopilot failed: $(tail -n 3 "$work/external"/*.log)"
     fi
     wait "$autopilot" || fail "the external autopilot failed"
-    /usr/bin/python3 - "$work/external/summary.json" <<'PY'
+    /usr/bin/python3 - "$work/external/summary.json" "$here/scenarios/turn.json" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
+scenario = json.load(open(sys.argv[2]))
+steps = round(scenario["end_time_s"] / scenario["time_step_s"])
 def check(ok, what):
     if not ok:
         sys.exit("FAILED: " + what + ": " + json.dumps(s))
-check(s["steps"] == 25000, "every step flown")
+check(s["steps"] == steps, "every step flown")
 check(0 < s["time_to_target_speed_s"] < 20, "reaches 60 km/h")
 check(abs(s["peak_roll_deg"] - 30) < 3, "banks to 30 degrees")
 check(abs(s["turning_radius_m"] / s["theory_radius_m"] - 1) < 0.05, "radius within 5% of 49.0 m")

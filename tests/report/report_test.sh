@@ -2,7 +2,7 @@
 # Flight report tests: one bemt turn flown by deploy/flight.sh (which ends by running
 # flight_report on its flight.mcap), then checks of the report against the flight monitor's
 # live summary, of the figures, and of flight_report's errors. DDS domains 165-169.
-#   report_test.sh fly_turn DIR              (the fixture: flies the full 25 s turn into DIR)
+#   report_test.sh fly_turn DIR              (the fixture: flies the full turn into DIR)
 #   report_test.sh CASE DIR                  (a check on the flight in DIR)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"

@@ -37,6 +37,7 @@ Scenario load_scenario(const std::string& path) {
   s.source_file = path;
   s.name = root.string("name");
   if (s.name.empty() || s.name.size() > 64) root.fail("name", "expected 1 to 64 characters");
+  root.string_or("description", "");  // for people: why the scenario is what it is
   s.time_step_s = root.number("time_step_s", 1e-6, 0.1, "s");
   s.end_time_s = root.number("end_time_s", 0.0, 3600.0, "s");
   s.air_density_kg_m3 = root.number_or("air_density_kg_m3", 1.2, 0.1, 2.0, "kg/m^3");
