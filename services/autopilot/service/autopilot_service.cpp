@@ -2,7 +2,6 @@
 
 #include "autopilot/autopilot.hpp"
 #include "bemt/bemt_model.hpp"
-#include "flight/rotor_plant.hpp"
 #include "flight/scenario.hpp"
 #include "flight/vehicle.hpp"
 #include "service/convert.hpp"
@@ -37,27 +36,6 @@ msg::AutopilotStatus to_message(const autopilot::Status& s) {
   return m;
 }
 
-// K_T, K_A and the hover speed of the paper's SISO models (eqs. 9-12): from a rig result when
-// given (the resolved CFD's own propeller), else from the bemt model linearised at hover.
-autopilot::PlantCoefficients plant_from_rotor_model(const Vehicle& vehicle, const Scenario& scenario,
-                                                    const std::string& rotor_plant_path) {
-  if (!rotor_plant_path.empty()) {
-    const RotorPlant rig = load_rotor_plant(rotor_plant_path, vehicle.mass_kg * scenario.gravity_m_s2,
-                                            vehicle.rotors.size());
-    std::fprintf(stderr, "autopilot: plant from %s: K_T %.3f N s/rad, K_A %.3f N m s/rad, hover %.1f rad/s\n",
-                 rotor_plant_path.c_str(), rig.thrust_per_speed_N_per_rad_s, rig.torque_per_speed_Nm_per_rad_s,
-                 rig.hover_speed_rad_s);
-    return {rig.thrust_per_speed_N_per_rad_s, rig.torque_per_speed_Nm_per_rad_s, rig.hover_speed_rad_s};
-  }
-  const bemt::BemtModel model(vehicle, scenario.air_density_kg_m3);
-  const bemt::HoverTrim trim = bemt::hover_trim(model, vehicle.mass_kg * scenario.gravity_m_s2);
-  autopilot::PlantCoefficients plant;
-  plant.thrust_per_speed_N_per_rad_s = trim.thrust_per_speed_N_per_rad_s;
-  plant.torque_per_speed_Nm_per_rad_s = trim.torque_per_speed_Nm_per_rad_s;
-  plant.hover_speed_rad_s = trim.speed_rad_s;
-  return plant;
-}
-
 }  // namespace
 
 std::uint64_t run(const service::ServiceOptions& o, bus::Participant& participant) {
@@ -68,8 +46,14 @@ std::uint64_t run(const service::ServiceOptions& o, bus::Participant& participan
     throw ConfigError(o.vehicle_path + ": rotors: the autopilot flies an X8 and needs " +
                       std::to_string(autopilot::rotor_count) + " rotors, found " +
                       std::to_string(vehicle.rotors.size()));
-  autopilot::Autopilot pilot(config, vehicle, scenario.plan, plant_from_rotor_model(vehicle, scenario, o.rotor_plant_path),
-                             scenario.time_step_s, scenario.gravity_m_s2);
+  // K_T, K_A and the hover speed of the paper's SISO models (eqs. 9-12).
+  const autopilot::PlantCoefficients plant = bemt::hover_plant(
+      vehicle, scenario.air_density_kg_m3, vehicle.mass_kg * scenario.gravity_m_s2, o.rotor_plant_path);
+  if (!o.rotor_plant_path.empty())
+    std::fprintf(stderr, "autopilot: plant from %s: K_T %.3f N s/rad, K_A %.3f N m s/rad, hover %.1f rad/s\n",
+                 o.rotor_plant_path.c_str(), plant.thrust_per_speed_N_per_rad_s, plant.torque_per_speed_Nm_per_rad_s,
+                 plant.hover_speed_rad_s);
+  autopilot::Autopilot pilot(config, vehicle, scenario.plan, plant, scenario.time_step_s, scenario.gravity_m_s2);
 
   bus::StepReader<msg::VehicleState> state_in(participant, "dynamics", o.timeouts);
   bus::StepWriter<msg::RotorCommand> command_out(participant, "autopilot", o.timeouts);

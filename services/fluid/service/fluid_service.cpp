@@ -2,7 +2,6 @@
 
 #include "bemt/bemt_model.hpp"
 #include "flight/json_config.hpp"
-#include "flight/rotor_plant.hpp"
 #include "flight/scenario.hpp"
 #include "flight/vehicle.hpp"
 #include "service/convert.hpp"
@@ -36,11 +35,9 @@ class ResolvedFidelity : public Fidelity {
   ResolvedFidelity(const Vehicle& vehicle, const Scenario& scenario, const ResolvedOptions& options,
                    const std::string& rotor_plant_path)
       : flow_(vehicle, scenario, options) {
-    const double weight_N = vehicle.mass_properties.mass_kg * scenario.gravity_m_s2;
-    const double hover_speed =
-        rotor_plant_path.empty()
-            ? bemt::hover_trim(bemt::BemtModel(vehicle, scenario.air_density_kg_m3), weight_N).speed_rad_s
-            : load_rotor_plant(rotor_plant_path, weight_N, vehicle.rotors.size()).hover_speed_rad_s;
+    const double hover_speed = bemt::hover_plant(vehicle, scenario.air_density_kg_m3,
+                                                 vehicle.mass_kg * scenario.gravity_m_s2, rotor_plant_path)
+                                   .hover_speed_rad_s;
     std::fprintf(stderr, "fluid: resolved CFD on %zu cells from %s; spin-up %.3f s to %.1f rad/s (%s hover trim)\n",
                  flow_.cell_count(), options.mesh_dir.c_str(), options.spin_up_s, hover_speed,
                  rotor_plant_path.empty() ? "bemt" : rotor_plant_path.c_str());

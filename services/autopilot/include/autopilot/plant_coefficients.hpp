@@ -4,16 +4,16 @@
 //   T = T_h + K_T (Omega - Omega_h),   Q = Q_h + K_A (Omega - Omega_h).
 // The hover speed is the speed at which the eight rotors together carry the weight.
 
+#include "flight/rotor_plant.hpp"
+
 #include <cstddef>
 #include <functional>
 
 namespace autopilot {
 
-struct PlantCoefficients {
-  double thrust_per_speed_N_per_rad_s = 0.0;   // K_T = dT/dOmega at hover [N/(rad/s)]
-  double torque_per_speed_Nm_per_rad_s = 0.0;  // K_A = dQ/dOmega at hover [N m/(rad/s)]
-  double hover_speed_rad_s = 0.0;              // Omega_h [rad/s]
-};
+// K_T = dT/dOmega [N/(rad/s)], K_A = dQ/dOmega [N m/(rad/s)] and Omega_h [rad/s]: the same
+// three numbers a rig result gives, so one type for both.
+using PlantCoefficients = flight::RotorPlant;
 
 // What a rotor model gives with every rotor at the same speed, in still air.
 struct UniformRotorLoads {
