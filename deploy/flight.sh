@@ -44,7 +44,8 @@
 # hover speed that fluid_rig measured on the coarse mesh; "bemt": the bemt model's), and the
 # fluid spins up to that hover speed. Its default scenario is scenarios/turn_pitch25.json (the
 # paper's turn with the pitch limited to 25 deg instead of 15: on the coarse mesh the airframe's
-# drag keeps the vehicle below 60 km/h at 15 deg). After the flight the bemt fidelity flies the same scenario
+# drag keeps the vehicle too slow at 15 deg to begin the turn in time). After the flight the
+# bemt fidelity flies the same scenario
 # into OUT/bemt and the two summaries are compared (--no-compare: not).
 # --fidelity bemt is the reduced-order model (blade elements, momentum inflow): seconds.
 #
