@@ -217,23 +217,6 @@ name="$(basename "$scenario" .json)"
 out="${out:-$here/flights/$name-$fidelity}"
 mkdir -p "$out"
 out="$(cd "$out" && pwd)"
-if [[ $resume == 0 ]]; then
-  rm -f "$out"/history.csv "$out"/history.csv.partial "$out"/summary.json "$out"/flight.mcap "$out"/*.log \
-        "$out"/*_stats.json
-  rm -rf "$out/checkpoints"
-fi
-
-# The resolved fidelity's meshes, made once per vehicle and preset.
-if [[ "$fidelity" == resolved ]]; then
-  mesh_dir="${mesh_dir:-$here/meshes/sd03-$mesh_preset}"
-  if [[ ! -f "$mesh_dir/zones.json" ]]; then  # the zone manifest, written last by flight_mesh
-    echo "flight.sh: making the $mesh_preset meshes in $mesh_dir (flight_mesh, once)" >&2
-    "$build/services/fluid/mesh_tool/flight_mesh" --vehicle "$here/vehicles/sd03.json" --preset "$mesh_preset" --output "$mesh_dir" > "$out/mesh.log" 2>&1 \
-      || { echo "flight.sh: flight_mesh failed, see $out/mesh.log" >&2; exit 2; }
-  fi
-  fluid_flags+=(--mesh-dir "$mesh_dir")
-  if (( snapshot_every > 0 )); then fluid_flags+=(--snapshot-dir "$out/snapshots" --snapshot-every "$snapshot_every"); fi
-fi
 
 # One domain per flight on this machine: an exclusive lock per domain id, inherited by the
 # services (the lock is released when the last of them exits).
@@ -282,6 +265,26 @@ if [[ $secure == 1 ]]; then
   (( domain < 200 )) || { echo "flight.sh: --secure: DDS domain $domain is a replay domain (200-230); fly on 0-199" >&2; exit 2; }
 fi
 unset FLIGHT_DDS_SECURITY_DIR FLIGHT_DDS_SECURITY_IDENTITY
+
+# Only now, with every check passed, the previous flight in OUT goes (a refused flight leaves it).
+if [[ $resume == 0 ]]; then
+  rm -f "$out"/history.csv "$out"/history.csv.partial "$out"/summary.json "$out"/flight.mcap "$out"/*.log \
+        "$out"/*_stats.json
+  rm -rf "$out/checkpoints"
+fi
+
+# The resolved fidelity's meshes, made once per vehicle and preset.
+if [[ "$fidelity" == resolved ]]; then
+  mesh_dir="${mesh_dir:-$here/meshes/sd03-$mesh_preset}"
+  if [[ ! -f "$mesh_dir/zones.json" ]]; then  # the zone manifest, written last by flight_mesh
+    echo "flight.sh: making the $mesh_preset meshes in $mesh_dir (flight_mesh, once)" >&2
+    "$build/services/fluid/mesh_tool/flight_mesh" --vehicle "$here/vehicles/sd03.json" --preset "$mesh_preset" --output "$mesh_dir" > "$out/mesh.log" 2>&1 \
+      || { echo "flight.sh: flight_mesh failed, see $out/mesh.log" >&2; exit 2; }
+  fi
+  fluid_flags+=(--mesh-dir "$mesh_dir")
+  if (( snapshot_every > 0 )); then fluid_flags+=(--snapshot-dir "$out/snapshots" --snapshot-every "$snapshot_every"); fi
+fi
+
 run_as() {  # role command... : runs the command as the role's DDS Security identity (--secure)
   local role="$1"; shift
   if [[ -n "$security_dir" ]]; then

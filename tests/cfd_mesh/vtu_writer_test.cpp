@@ -5,10 +5,12 @@
 #include "test_support/box_mesh.hpp"
 #include "cfd/vtu_writer.hpp"
 #include "test_meshes.hpp"
+#include "test_support/file_size_limit.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -137,6 +139,30 @@ TEST(VtuWriter, FieldOfTheWrongLengthIsRefused) {
   const std::vector<double> short_field(1, 0.0);
   EXPECT_THROW(write_cell_vtu(scratch() / "bad.vtu", mesh, {{{"p", short_field}}, {}}), std::invalid_argument);
   EXPECT_THROW(write_wall_vtu(scratch() / "bad.vtu", mesh, {"no_such_patch"}, {}), std::invalid_argument);
+}
+
+// A snapshot on a full disk (issue 16): the write fails naming the file and the system's reason,
+// the snapshot it would have replaced is kept, and no temporary file is left to fill the disk.
+TEST(VtuWriter, FullDiskFailsNamingTheFileAndKeepsThePreviousSnapshot) {
+  const auto folder = scratch();
+  const auto snapshot = folder / "flow_000000.vtu";
+  write_cell_vtu(snapshot, build_mesh(box_hexahedra(1, 1, 1, Vec3(0, 0, 0), Vec3(1, 1, 1))), {});
+  const auto good_size = std::filesystem::file_size(snapshot);
+  const Mesh big = build_mesh(box_hexahedra(20, 20, 20, Vec3(0, 0, 0), Vec3(1, 1, 1)));  // ~1 MB of .vtu
+  std::string error;
+  {
+    const test_support::FileSizeLimit full(64 * 1024);
+    try {
+      write_cell_vtu(snapshot, big, {});
+    } catch (const std::runtime_error& e) {
+      error = e.what();
+    }
+  }
+  ASSERT_FALSE(error.empty()) << "a snapshot beyond the disk's limit passed for success";
+  EXPECT_NE(error.find(snapshot.string()), std::string::npos) << error;
+  EXPECT_NE(error.find("File too large"), std::string::npos) << error;
+  EXPECT_EQ(std::filesystem::file_size(snapshot), good_size) << "the previous snapshot was replaced";
+  EXPECT_FALSE(std::filesystem::exists(snapshot.string() + ".tmp")) << "the temporary file was left behind";
 }
 
 }  // namespace

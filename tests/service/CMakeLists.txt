@@ -1,6 +1,7 @@
 # service_tests: what every service shares (checkpoints, files written on a full disk).
 add_executable(service_tests checkpoint_test.cpp atomic_write_test.cpp)
 target_link_libraries(service_tests PRIVATE flight_service GTest::gtest_main)
+target_include_directories(service_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/include)
 flight_warnings(service_tests)
 gtest_discover_tests(service_tests)
 

@@ -5,14 +5,13 @@
 // test Flight.full_disk_stops_the_flight_naming_the_file does it on a real 2 MiB tmpfs.
 #include "service/checkpoint.hpp"
 #include "service/service.hpp"
+#include "test_support/file_size_limit.hpp"
 
 #include <gtest/gtest.h>
 
-#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <sys/resource.h>
 #include <unistd.h>
 
 namespace {
@@ -20,25 +19,7 @@ namespace {
 using namespace flight;
 namespace fs = std::filesystem;
 
-// Writes beyond `bytes` fail while it lives (SIGXFSZ ignored so that write(2) returns EFBIG).
-class FileSizeLimit {
- public:
-  explicit FileSizeLimit(rlim_t bytes) {
-    getrlimit(RLIMIT_FSIZE, &saved_);
-    previous_handler_ = std::signal(SIGXFSZ, SIG_IGN);
-    rlimit limit = saved_;
-    limit.rlim_cur = bytes;
-    setrlimit(RLIMIT_FSIZE, &limit);
-  }
-  ~FileSizeLimit() {
-    setrlimit(RLIMIT_FSIZE, &saved_);
-    std::signal(SIGXFSZ, previous_handler_);
-  }
-
- private:
-  rlimit saved_{};
-  void (*previous_handler_)(int) = SIG_DFL;
-};
+using test_support::FileSizeLimit;
 
 std::string contents(const fs::path& path) {
   std::ifstream in(path);

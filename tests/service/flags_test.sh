@@ -108,6 +108,16 @@ case "$1" in
       [[ ! -e "$work/flight$n/dds_domain" ]] && ! compgen -G "$work/flight$n/*.log" > /dev/null \
         || fail "flight.sh $args started the flight before refusing it"
     done
+    # A --secure flight refused for want of identities leaves the previous flight in OUT as it was.
+    mkdir -p "$work/previous"
+    echo '{"steps": 20001}' > "$work/previous/summary.json"
+    echo "t_s,x_m" > "$work/previous/history.csv"
+    rc=0
+    fly --secure --out "$work/previous" > "$work/said" 2>&1 || rc=$?
+    ((rc == 2)) || fail "flight.sh --secure without identities: status $rc, not 2: $(cat "$work/said")"
+    grep -qF -- "prepare the identities first" "$work/said" || fail "flight.sh --secure refused without saying why: $(cat "$work/said")"
+    [[ -f "$work/previous/summary.json" && -f "$work/previous/history.csv" ]] \
+      || fail "a refused --secure flight deleted the previous flight's files in its OUT"
     ;;
   stop_signal_before_the_flight_began_ends_each_service_with_128_plus_the_signal)
     # A service waiting for roles that never come (alone on an in-process bus) ends on SIGINT

@@ -50,10 +50,6 @@ void watch_stop(StopOptions options) {
   std::_Exit(128 + signal);
 }
 
-[[noreturn]] void throw_write_error(const std::string& what, const std::string& path, int error) {
-  throw std::runtime_error("cannot " + what + " " + path + ": " + std::strerror(error));
-}
-
 // A scenario flag's check: the file must load (its own messages name file and key).
 CLI::Validator loads_as(const char* what, void (*load)(const std::string&)) {
   return CLI::Validator(
@@ -247,38 +243,6 @@ void Stats::write(const std::string& path, const std::string& role) const {
 
 void write_json_atomically(const std::string& path, const nlohmann::json& document) {
   write_file_atomically(path, document.dump(2) + "\n");
-}
-
-void write_file_atomically(const std::string& path, std::string_view bytes) {
-  const std::string temp = path + ".tmp";
-  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw_write_error("create", temp, errno);
-  const auto fail = [&](const char* what) {
-    const int error = errno;
-    ::close(fd);
-    ::unlink(temp.c_str());  // give back what it took: the disk may be full
-    throw_write_error(what, path + " (through " + temp + ")", error);
-  };
-  for (std::size_t done = 0; done < bytes.size();) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      if (n == 0) errno = EIO;
-      fail("write");
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0) fail("sync");
-  if (::close(fd) != 0) {
-    const int error = errno;
-    ::unlink(temp.c_str());
-    throw_write_error("finish", path + " (through " + temp + ")", error);
-  }
-  if (::rename(temp.c_str(), path.c_str()) != 0) {
-    const int error = errno;
-    ::unlink(temp.c_str());
-    throw_write_error("rename " + temp + " to", path, error);
-  }
 }
 
 std::string hash_files(const std::vector<std::string>& paths) {

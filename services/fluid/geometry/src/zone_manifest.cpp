@@ -2,6 +2,8 @@
 
 #include "geometry/zone_manifest.hpp"
 
+#include "flight/file_sync.hpp"
+
 #include "preset_json.hpp"
 
 #include <filesystem>
@@ -143,13 +145,7 @@ void write_zone_manifest(const std::string& path, const ZoneManifest& m) {
                       "rotor zone lies (body frame, m), what every patch is (geometry/zone_manifest.hpp)"},
       {"vehicle_file", m.vehicle_file}, {"vehicle_name", m.vehicle_name}, {"preset", m.preset},
       {"geometry", to_json(m.geometry)}, {"sizes", to_json(m.sizes)}, {"zones", zones}, {"patches", patches}};
-  const std::string partial = path + ".partial";
-  {
-    std::ofstream out(partial);
-    out << document.dump(2) << "\n";
-    if (!out) throw std::runtime_error("cannot write " + partial);
-  }
-  std::filesystem::rename(partial, path);
+  flight::write_file_atomically(path, document.dump(2) + "\n");
 }
 
 ZoneManifest read_zone_manifest(const std::string& path) {

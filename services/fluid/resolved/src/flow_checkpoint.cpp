@@ -4,6 +4,7 @@
 
 #include "resolved/flow_checkpoint.hpp"
 
+#include "flight/file_sync.hpp"
 #include "flight/json_config.hpp"
 
 #include <cstring>
@@ -16,12 +17,12 @@ namespace {
 constexpr char flow_file_magic[8] = {'F', 'L', 'O', 'W', 'v', '1', '\0', '\0'};
 
 template <class T>
-void put(std::ofstream& out, const T& value) {
-  out.write(reinterpret_cast<const char*>(&value), sizeof(T));
+void put(std::string& out, const T& value) {
+  out.append(reinterpret_cast<const char*>(&value), sizeof(T));
 }
 template <class T>
-void put_all(std::ofstream& out, const std::vector<T>& values) {
-  out.write(reinterpret_cast<const char*>(values.data()), static_cast<std::streamsize>(values.size() * sizeof(T)));
+void put_all(std::string& out, const std::vector<T>& values) {
+  out.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
 }
 template <class T>
 T get(std::ifstream& in, const std::string& path) {
@@ -39,25 +40,24 @@ void get_all(std::ifstream& in, std::vector<T>& values, const std::string& path)
 
 void save_flow_checkpoint(const std::string& path, const FlowCheckpoint& c) {
   const cfd::Solver::FlowState& state = c.state;
-  const std::string partial = path + ".partial";
   if (const auto parent = std::filesystem::path(path).parent_path(); !parent.empty())
     std::filesystem::create_directories(parent);
-  {
-    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-    out.write(flow_file_magic, sizeof flow_file_magic);
-    put(out, static_cast<std::uint64_t>(state.q.size()));
-    put(out, static_cast<std::uint64_t>(state.zone_angles.size()));
-    put(out, state.time);
-    put(out, state.previous_dt);
-    put(out, static_cast<std::int64_t>(state.completed_steps));
-    put(out, c.flight_steps);
-    put_all(out, state.zone_angles);
-    put_all(out, state.q);
-    put_all(out, state.q_n);
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + partial);
-  }
-  std::filesystem::rename(partial, path);
+  // Assembled in memory (22 MB on the coarse mesh) so that one write-check-sync-rename
+  // (flight::write_file_atomically) publishes it whole or not at all.
+  std::string bytes;
+  bytes.reserve(sizeof flow_file_magic + 6 * sizeof(std::uint64_t) + state.zone_angles.size() * sizeof(double) +
+                (state.q.size() + state.q_n.size()) * sizeof(cfd::Conserved));
+  bytes.append(flow_file_magic, sizeof flow_file_magic);
+  put(bytes, static_cast<std::uint64_t>(state.q.size()));
+  put(bytes, static_cast<std::uint64_t>(state.zone_angles.size()));
+  put(bytes, state.time);
+  put(bytes, state.previous_dt);
+  put(bytes, static_cast<std::int64_t>(state.completed_steps));
+  put(bytes, c.flight_steps);
+  put_all(bytes, state.zone_angles);
+  put_all(bytes, state.q);
+  put_all(bytes, state.q_n);
+  flight::write_file_atomically(path, bytes);
 }
 
 FlowCheckpoint load_flow_checkpoint(const std::string& path, std::uint64_t expected_cells,

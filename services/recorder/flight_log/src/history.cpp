@@ -4,6 +4,7 @@
 #include "flight/frames.hpp"
 #include "flight/json_config.hpp"
 
+#include <cerrno>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -21,7 +22,7 @@ void put(std::ofstream& out, double v) {
 
 HistoryWriter::HistoryWriter(const std::string& path)
     : path_(path), temp_path_(path + ".partial"), out_(temp_path_) {
-  if (!out_) throw std::runtime_error("cannot write " + temp_path_);
+  if (!out_) throw_file_error("write", temp_path_, errno);
   out_ << "step,time_s,x_m,y_m,z_m,qw,qx,qy,qz,vx_m_s,vy_m_s,vz_m_s,p_rad_s,r_rad_s,q_rad_s,"
           "roll_deg,pitch_deg,yaw_deg,forward_speed_kmh,phase,target_altitude_m,"
           "target_vertical_speed_m_s,target_forward_speed_kmh,target_roll_deg,target_pitch_deg,"
@@ -41,12 +42,12 @@ HistoryWriter::HistoryWriter(const std::string& path, std::uint64_t bytes)
                       ", the checkpoint expects at least " + std::to_string(bytes));
   std::filesystem::resize_file(temp_path_, bytes);
   out_.open(temp_path_, std::ios::app);
-  if (!out_) throw std::runtime_error("cannot append to " + temp_path_);
+  if (!out_) throw_file_error("append to", temp_path_, errno);
 }
 
 std::uint64_t HistoryWriter::flush() {
   out_.flush();
-  if (!out_) throw std::runtime_error("cannot write " + temp_path_);
+  if (!out_) throw_file_error("write", temp_path_, errno);
   return static_cast<std::uint64_t>(out_.tellp());
 }
 
@@ -83,7 +84,7 @@ void HistoryWriter::write(const msg::VehicleState& s, const msg::RotorCommand& c
 
 void HistoryWriter::close() {
   out_.close();
-  if (!out_) throw std::runtime_error("cannot finish " + temp_path_);
+  if (!out_) throw_file_error("finish", temp_path_, errno);
   sync_file(temp_path_);  // on the disk before it is renamed into place
   std::filesystem::rename(temp_path_, path_);
 }

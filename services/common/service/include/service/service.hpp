@@ -96,8 +96,8 @@ class Stats {
 // file and the system's reason ("No space left on device") when it cannot be written, and
 // leaves no temporary file behind.
 void write_json_atomically(const std::string& path, const nlohmann::json& document);
-void write_file_atomically(const std::string& path, std::string_view bytes);
-using flight::sync_file;  // flight/file_sync.hpp
+using flight::sync_file;             // flight/file_sync.hpp
+using flight::write_file_atomically;  // flight/file_sync.hpp
 
 // Flag checks shared by the services (CLI11 validators): a finite number of seconds in
 // (0, max_s]; the message names what was expected.

@@ -2,8 +2,11 @@
 
 #include "cfd/vtu_writer.hpp"
 
+#include "flight/file_sync.hpp"
+
 #include <algorithm>
 #include <bit>
+#include <cerrno>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -97,9 +100,20 @@ void write_grid(const std::filesystem::path& path, const Grid& grid) {
     for (const auto& array : cells) write_block(array);
     for (const auto& array : grid.cell_data) write_block(array);
     out << "\n  </AppendedData>\n</VTKFile>\n";
-    if (!out.flush()) throw std::runtime_error(temporary.string() + ": write failed");
+    out.close();
+    if (!out) {
+      const int error = errno;  // the stream's failure leaves write(2)'s reason in errno
+      std::filesystem::remove(temporary);  // give back what it took: the disk may be full
+      flight::throw_file_error("write", path.string() + " (through " + temporary.string() + ")", error);
+    }
   }
-  std::filesystem::rename(temporary, path);
+  try {
+    flight::sync_file(temporary.string());  // on the disk before the rename publishes it
+    std::filesystem::rename(temporary, path);
+  } catch (...) {
+    std::filesystem::remove(temporary);
+    throw;
+  }
 }
 
 void add_fields(const Fields& fields, std::size_t item_count, const char* what, Grid& grid,
@@ -194,19 +208,14 @@ void PvdWriter::add(double time, const std::filesystem::path& dataset) {
 }
 
 void PvdWriter::rewrite() const {
-  const auto temporary = std::filesystem::path(path_.string() + ".tmp");
-  {
-    std::ofstream out(temporary, std::ios::trunc);
-    if (!out) throw std::runtime_error(temporary.string() + ": cannot open for writing");
-    out.precision(17);
-    out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-        << "  <Collection>\n";
-    for (const auto& entry : entries_)
-      out << "    <DataSet timestep=\"" << entry.time << "\" group=\"\" part=\"0\" file=\"" << entry.file << "\"/>\n";
-    out << "  </Collection>\n</VTKFile>\n";
-    if (!out.flush()) throw std::runtime_error(temporary.string() + ": write failed");
-  }
-  std::filesystem::rename(temporary, path_);
+  std::ostringstream out;
+  out.precision(17);
+  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      << "  <Collection>\n";
+  for (const auto& entry : entries_)
+    out << "    <DataSet timestep=\"" << entry.time << "\" group=\"\" part=\"0\" file=\"" << entry.file << "\"/>\n";
+  out << "  </Collection>\n</VTKFile>\n";
+  flight::write_file_atomically(path_.string(), out.str());
 }
 
 }  // namespace cfd

@@ -71,7 +71,8 @@ inline constexpr const char* zone_manifest_file = "zones.json";
 
 ZoneManifest make_zone_manifest(const flight::Vehicle& vehicle, const std::string& vehicle_file,
                                 const MeshPreset& preset);
-// Written to path.partial and renamed; throws std::runtime_error naming the file.
+// Written, fsynced and renamed into place (flight::write_file_atomically); throws
+// std::runtime_error naming the file and the system's reason.
 void write_zone_manifest(const std::string& path, const ZoneManifest& manifest);
 // Refuses (flight::ConfigError naming the file and key) a missing file, unknown keys, roles or
 // values out of range.

@@ -16,7 +16,8 @@ struct FlowCheckpoint {
   std::int64_t flight_steps = 0;  // steps flown since the release (not the spin-up's)
 };
 
-// Written to path.partial and renamed; throws std::runtime_error naming the file.
+// Written, fsynced and renamed into place (flight::write_file_atomically); throws
+// std::runtime_error naming the file and the system's reason, and keeps the previous file.
 void save_flow_checkpoint(const std::string& path, const FlowCheckpoint& checkpoint);
 // Refuses (ConfigError naming the file) a file of another version, cut short, or of a mesh
 // with another number of cells or rotating zones than expected.

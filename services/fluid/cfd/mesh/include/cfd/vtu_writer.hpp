@@ -6,8 +6,9 @@
 // larger) and writing is a plain memcpy of the arrays, which matters for 3-million-cell
 // snapshots. ParaView and VTK read it directly.
 //
-// Every file is written to "<name>.tmp" and then renamed, so a reader (ParaView polling a
-// running flight) never sees a half-written file.
+// Every file is written to "<name>.tmp", checked, fsynced and then renamed, so a reader
+// (ParaView polling a running flight) never sees a half-written file and a full disk fails
+// naming the file and the system's reason, leaving no temporary file.
 
 #include "cfd/mesh.hpp"
 
