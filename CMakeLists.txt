@@ -23,6 +23,9 @@ find_package(GTest REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 find_library(GMSH_LIBRARY gmsh REQUIRED)
+# METIS 5 (Debian libmetis-dev) partitions the fluid's cells for MPI (cfd/partition.hpp).
+find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
+find_library(METIS_LIBRARY metis REQUIRED)
 
 # Warnings for our own code (generated code is compiled without them).
 function(flight_warnings target)

@@ -4,7 +4,8 @@ add_executable(cfd_mesh_tests
   mesh_check_test.cpp
   renumber_test.cpp
   gmsh_reader_test.cpp
-  vtu_writer_test.cpp)
+  vtu_writer_test.cpp
+  partition_test.cpp)
 target_link_libraries(cfd_mesh_tests PRIVATE fluid_cfd cfd_test_meshes GTest::gtest_main)
 target_compile_definitions(cfd_mesh_tests PRIVATE CFD_MESH_TEST_GEO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/geo"
   CFD_MESH_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

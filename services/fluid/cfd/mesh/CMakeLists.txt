@@ -2,4 +2,5 @@
 # Gmsh session type; multi-zone joining; VTU output of a mesh and its fields.
 fluid_room(fluid_cfd_mesh)
 target_include_directories(fluid_cfd_mesh PUBLIC ${GMSH_INCLUDE_DIR})
-target_link_libraries(fluid_cfd_mesh PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${GMSH_LIBRARY})
+target_include_directories(fluid_cfd_mesh PRIVATE ${METIS_INCLUDE_DIR})
+target_link_libraries(fluid_cfd_mesh PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${GMSH_LIBRARY} ${METIS_LIBRARY})

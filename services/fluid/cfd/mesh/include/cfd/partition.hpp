@@ -1,0 +1,53 @@
+#pragma once
+// Domain decomposition of the fluid's cells for MPI (issue 11), and what a decomposition costs.
+//
+// The cells of all zones form one graph, joined by their interior faces (the sliding interfaces
+// are not in it: their pairs change every step). METIS's multilevel k-way partitioner (Karypis
+// and Kumar 1998; Debian's libmetis) cuts it into parts of equal weight with few cut faces. A
+// cell weighs PartitionWeights::cell, plus PartitionWeights::interface_cell when it has a
+// sliding-interface face, so that the overlap clipping and the conservative exchange, which
+// cost several times a cell's residual, balance too.
+//
+// A part's halo is what its owned cells' residuals read from other parts: the first layer (the
+// face neighbours: the Roe fluxes) and the second (their neighbours: the least-squares
+// gradients of the first layer, which MUSCL reconstructs from), so a part that exchanges the
+// state of two layers per stage computes everything else itself.
+//   in:  a cfd::Mesh (cfd/mesh.hpp), a part count
+//   out: a part per cell; per part its owned, halo and interface counts
+
+#include "cfd/mesh.hpp"
+
+#include <array>
+#include <span>
+#include <vector>
+
+namespace cfd {
+
+struct PartitionWeights {
+  int cell = 1;            // [-] a cell's residual
+  int interface_cell = 4;  // [-] added for a cell with a sliding-interface face
+};
+
+// part[c] in [0, parts) for every cell. METIS runs with a fixed seed, so the same mesh gives the
+// same partition on every call. Throws std::invalid_argument for parts < 1 or more parts than
+// cells, std::runtime_error if METIS fails.
+std::vector<int> partition_cells(const Mesh& mesh, int parts, const PartitionWeights& weights = {});
+
+struct PartLoad {
+  Index owned_cells = 0;
+  std::array<Index, 2> halo_cells{0, 0};  // other parts' cells within one face, and in the second layer
+  Index interface_faces = 0;              // sliding-interface faces of its owned cells
+  int neighbour_parts = 0;                // parts that own some of its two halo layers
+  std::int64_t weight = 0;                // [-] PartitionWeights summed over its owned cells
+};
+
+struct Decomposition {
+  std::vector<PartLoad> parts;
+  Index cut_faces = 0;  // interior faces whose two cells lie in different parts
+};
+
+// Counts of a given decomposition (part.size() == cell_count, values in [0, parts)).
+Decomposition describe_decomposition(const Mesh& mesh, std::span<const int> part, int parts,
+                                     const PartitionWeights& weights = {});
+
+}  // namespace cfd

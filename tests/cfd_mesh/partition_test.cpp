@@ -1,0 +1,90 @@
+// METIS partitions of the cell graph and their halo counts (cfd/partition.hpp), checked against
+// counts that follow from the box's geometry and against a random partition's cut.
+#include "cfd/partition.hpp"
+
+#include "test_support/box_mesh.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+
+namespace cfd {
+namespace {
+
+// A box of 8 x 4 x 4 hexahedra cut at x = 0.5 into two parts of 4 x 4 x 4.
+TEST(Partition, HalvesOfABoxHaveOneFaceLayerOfHaloEachWay) {
+  const Mesh mesh = build_mesh(box_hexahedra(8, 4, 4, Vec3(0, 0, 0), Vec3(1, 0.5, 0.5)));
+  std::vector<int> part(static_cast<std::size_t>(mesh.cell_count()));
+  for (Index c = 0; c < mesh.cell_count(); ++c) part[c] = mesh.cell_centroid[c].x() < 0.5 ? 0 : 1;
+  const Decomposition d = describe_decomposition(mesh, part, 2);
+  EXPECT_EQ(d.cut_faces, 16);  // the 4 x 4 faces of the plane x = 0.5
+  for (const PartLoad& p : d.parts) {
+    EXPECT_EQ(p.owned_cells, 64);
+    EXPECT_EQ(p.halo_cells[0], 16);  // the other half's first slab
+    EXPECT_EQ(p.halo_cells[1], 16);  // and its second
+    EXPECT_EQ(p.neighbour_parts, 1);
+    EXPECT_EQ(p.interface_faces, 0);
+  }
+}
+
+// Four slabs along x: the inner ones see two neighbours, and a slab one cell thick has its
+// second halo layer in the parts beyond its neighbours.
+TEST(Partition, ThinSlabsReachTheirSecondLayerInTheNextPartButOne) {
+  const Mesh mesh = build_mesh(box_hexahedra(4, 3, 2, Vec3(0, 0, 0), Vec3(4, 3, 2)));
+  std::vector<int> part(static_cast<std::size_t>(mesh.cell_count()));
+  for (Index c = 0; c < mesh.cell_count(); ++c) part[c] = static_cast<int>(mesh.cell_centroid[c].x());
+  const Decomposition d = describe_decomposition(mesh, part, 4);
+  EXPECT_EQ(d.cut_faces, 3 * 6);
+  const std::array<Index, 4> first{6, 12, 12, 6}, second{6, 6, 6, 6};
+  const std::array<int, 4> neighbours{2, 3, 3, 2};  // two layers reach two parts each way
+  for (int p = 0; p < 4; ++p) {
+    EXPECT_EQ(d.parts[p].halo_cells[0], first[p]) << "part " << p;
+    EXPECT_EQ(d.parts[p].halo_cells[1], second[p]) << "part " << p;
+    EXPECT_EQ(d.parts[p].neighbour_parts, neighbours[p]) << "part " << p;
+  }
+}
+
+TEST(Partition, MetisBalancesTheCellsAndCutsFarFewerFacesThanChance) {
+  const Mesh mesh = build_mesh(box_tetrahedra(12, 12, 12, Vec3(0, 0, 0), Vec3(1, 1, 1)));
+  for (int parts : {2, 3, 4, 7}) {
+    const std::vector<int> part = partition_cells(mesh, parts);
+    ASSERT_EQ(static_cast<Index>(part.size()), mesh.cell_count());
+    const Decomposition d = describe_decomposition(mesh, part, parts);
+    const double mean = static_cast<double>(mesh.cell_count()) / parts;
+    for (const PartLoad& p : d.parts) {
+      EXPECT_GT(p.owned_cells, 0);
+      EXPECT_LE(p.owned_cells, 1.05 * mean) << parts << " parts";  // METIS's default tolerance is 3 %
+    }
+    // A random assignment cuts a face with probability 1 - 1/parts.
+    const double random_cut = (1.0 - 1.0 / parts) * mesh.interior_face_count;
+    EXPECT_LT(d.cut_faces, 0.15 * random_cut) << parts << " parts";
+    EXPECT_EQ(partition_cells(mesh, parts), part) << "METIS gave another partition on a second call";
+  }
+}
+
+TEST(Partition, CellsOnSlidingInterfacesWeighMoreAndTheWeightsBalance) {
+  BoxPatches patches = box_sides(BoundaryKind::slip_wall);
+  patches[static_cast<int>(BoxSide::x_min)] = {"interface_x", BoundaryKind::interface};
+  const Mesh mesh = build_mesh(box_hexahedra(16, 4, 4, Vec3(0, 0, 0), Vec3(4, 1, 1), patches));
+  const PartitionWeights weights{1, 9};
+  const std::vector<int> part = partition_cells(mesh, 2, weights);
+  const Decomposition d = describe_decomposition(mesh, part, 2, weights);
+  const std::int64_t total = d.parts[0].weight + d.parts[1].weight;
+  EXPECT_EQ(total, mesh.cell_count() + 9 * 16);  // 16 cells touch the x_min side
+  EXPECT_EQ(d.parts[0].interface_faces + d.parts[1].interface_faces, 16);
+  for (const PartLoad& p : d.parts) EXPECT_LE(p.weight, 1.05 * total / 2.0);
+  // Balanced by weight, not by count: the part with the interface owns fewer cells.
+  const PartLoad& heavy = d.parts[0].interface_faces > 0 ? d.parts[0] : d.parts[1];
+  EXPECT_LT(heavy.owned_cells, mesh.cell_count() / 2);
+}
+
+TEST(Partition, ImpossiblePartCountsAreRefused) {
+  const Mesh mesh = build_mesh(box_hexahedra(2, 1, 1, Vec3(0, 0, 0), Vec3(1, 1, 1)));
+  EXPECT_THROW(partition_cells(mesh, 0), std::invalid_argument);
+  EXPECT_THROW(partition_cells(mesh, 3), std::invalid_argument);
+  EXPECT_EQ(partition_cells(mesh, 1), std::vector<int>(2, 0));
+}
+
+}  // namespace
+}  // namespace cfd
