@@ -2,6 +2,7 @@
 // counts that follow from the box's geometry and against a random partition's cut.
 #include "cfd/partition.hpp"
 
+#include "cfd/multi_zone.hpp"
 #include "test_support/box_mesh.hpp"
 
 #include <gtest/gtest.h>
@@ -84,6 +85,75 @@ TEST(Partition, ImpossiblePartCountsAreRefused) {
   EXPECT_THROW(partition_cells(mesh, 0), std::invalid_argument);
   EXPECT_THROW(partition_cells(mesh, 3), std::invalid_argument);
   EXPECT_EQ(partition_cells(mesh, 1), std::vector<int>(2, 0));
+}
+
+// Two zones side by side that meet at non-conforming interface patches, like a rotor zone and
+// the fuselage zone: 6 x 4 x 4 tetrahedra boxes, the second shifted by its length.
+Mesh two_zone_mesh() {
+  BoxPatches left = box_sides(BoundaryKind::slip_wall), right = box_sides(BoundaryKind::slip_wall);
+  left[static_cast<int>(BoxSide::x_max)] = {"interface_left", BoundaryKind::interface};
+  right[static_cast<int>(BoxSide::x_min)] = {"interface_right", BoundaryKind::interface};
+  MeshElements a = box_tetrahedra(6, 4, 4, Vec3(0, 0, 0), Vec3(1.5, 1, 1), left);
+  MeshElements b = box_tetrahedra(5, 3, 3, Vec3(1.5, 0, 0), Vec3(3, 1, 1), right);
+  a.zone_names = {"left"};
+  b.zone_names = {"right"};
+  return build_mesh(join_zone_elements({a, b}));
+}
+
+// Every rank's part of a decomposed mesh: what it owns covers the mesh once; its owned and
+// first-layer cells have all their faces, in the global order, with the global geometry bit for
+// bit; zones and patches hold the same cells and faces; what one rank receives from another is
+// exactly what that one sends.
+TEST(Partition, EachRanksPartHoldsItsCellsWholeInTheGlobalOrderAndTheExchangesMatch) {
+  const Mesh g = two_zone_mesh();
+  for (int parts : {1, 2, 3, 4}) {
+    const std::vector<int> part = partition_cells(g, parts);
+    const std::vector<HaloLayers> halos = halo_layers(g, part, parts);
+    std::vector<MeshPart> ranks;
+    for (int r = 0; r < parts; ++r) ranks.push_back(extract_part(g, part, parts, r));
+    std::vector<int> owners(static_cast<std::size_t>(g.cell_count()), 0);
+    for (int r = 0; r < parts; ++r) {
+      const MeshPart& m = ranks[r];
+      const Mesh& l = m.mesh;
+      std::vector<char> first(static_cast<std::size_t>(g.cell_count()), 0);
+      for (const Index h : halos[r].first) first[h] = 1;
+      for (Index i = 0; i < l.cell_count(); ++i) {
+        const Index c = m.global_cell[i];
+        ASSERT_EQ(m.owned[i] != 0, part[c] == r);
+        if (m.owned[i]) ++owners[c];
+        EXPECT_EQ(l.cell_volume[i], g.cell_volume[c]);
+        EXPECT_EQ(l.cell_centroid[i], g.cell_centroid[c]);
+        for (std::size_t z = 0; z < g.zones.size(); ++z) {
+          const bool local_in = i >= l.zones[z].first_cell && i < l.zones[z].first_cell + l.zones[z].cell_count;
+          const bool global_in = c >= g.zones[z].first_cell && c < g.zones[z].first_cell + g.zones[z].cell_count;
+          EXPECT_EQ(local_in, global_in) << "cell " << c << " zone " << g.zones[z].name;
+        }
+        if (!m.owned[i] && !first[c]) continue;  // the second layer holds only some faces
+        std::vector<Index> faces, expected(g.cell_face.begin() + g.cell_face_offset[c],
+                                           g.cell_face.begin() + g.cell_face_offset[c + 1]);
+        for (Index e = l.cell_face_offset[i]; e < l.cell_face_offset[i + 1]; ++e) {
+          const Index f = l.cell_face[e], gf = m.global_face[f];
+          faces.push_back(gf);
+          EXPECT_EQ(l.face_area_vector[f], g.face_area_vector[gf]);
+          EXPECT_EQ(m.global_cell[l.face_owner[f]], g.face_owner[gf]);
+          EXPECT_EQ(l.face_neighbour[f] < 0 ? -1 : m.global_cell[l.face_neighbour[f]], g.face_neighbour[gf]);
+        }
+        EXPECT_EQ(faces, expected) << "rank " << r << " of " << parts << ", cell " << c;
+      }
+      for (std::size_t p = 0; p < g.patches.size(); ++p)
+        for (Index f = l.patches[p].first_face; f < l.patches[p].first_face + l.patches[p].face_count; ++f) {
+          const Index gf = m.global_face[f];
+          EXPECT_TRUE(gf >= g.patches[p].first_face && gf < g.patches[p].first_face + g.patches[p].face_count);
+        }
+      for (int q = 0; q < parts; ++q) {
+        std::vector<Index> received, sent;
+        for (const Index i : m.receive[q]) received.push_back(m.global_cell[i]);
+        for (const Index i : ranks[q].send[r]) sent.push_back(ranks[q].global_cell[i]);
+        EXPECT_EQ(received, sent) << "rank " << r << " receives from " << q;
+      }
+    }
+    EXPECT_EQ(std::count(owners.begin(), owners.end(), 1), g.cell_count()) << parts << " parts";
+  }
 }
 
 }  // namespace

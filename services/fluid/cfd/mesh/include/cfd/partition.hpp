@@ -50,4 +50,29 @@ struct Decomposition {
 Decomposition describe_decomposition(const Mesh& mesh, std::span<const int> part, int parts,
                                      const PartitionWeights& weights = {});
 
+// The two halo layers of every part, each ascending in global cell index.
+struct HaloLayers {
+  std::vector<Index> first, second;
+};
+std::vector<HaloLayers> halo_layers(const Mesh& mesh, std::span<const int> part, int parts);
+
+// What one rank holds of a decomposed mesh: its owned cells and their two halo layers as a
+// cfd::Mesh of its own. Everything keeps the global mesh's order: cells, faces and nodes are
+// the global ones that it holds, ascending in global index, so that zones stay contiguous (a
+// rotor zone turns its halo cells too), every cell's faces come in the global order (each
+// residual sums its faces as one rank would: the same bits), and geometry is copied, not
+// recomputed. It holds every face of its owned and first-layer cells (so the first layer's
+// gradients are complete) and, of the second layer's cells, only the faces they share with the
+// first; the second layer's own residuals are therefore meaningless and are never used: the
+// exchange overwrites both halo layers with their owners' values.
+struct MeshPart {
+  Mesh mesh;
+  std::vector<Index> global_cell, global_face, global_node;  // local index -> global index
+  std::vector<char> owned;                                  // per local cell: 1 owned, 0 halo
+  // Per other part q (empty where nothing is exchanged), local cell indices ascending in global
+  // index: the halo cells q owns (received), and this part's owned cells in q's halo (sent).
+  std::vector<std::vector<Index>> receive, send;
+};
+MeshPart extract_part(const Mesh& mesh, std::span<const int> part, int parts, int rank);
+
 }  // namespace cfd
