@@ -26,6 +26,8 @@ find_library(GMSH_LIBRARY gmsh REQUIRED)
 # METIS 5 (Debian libmetis-dev) partitions the fluid's cells for MPI (cfd/partition.hpp).
 find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
 find_library(METIS_LIBRARY metis REQUIRED)
+# MPI (Debian's Open MPI) for the fluid over many ranks (services/fluid/cfd/parallel).
+find_package(MPI REQUIRED COMPONENTS CXX)
 
 # Warnings for our own code (generated code is compiled without them).
 function(flight_warnings target)

@@ -13,7 +13,7 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libcli11-dev libgtest-dev
   libfastrtps-dev fastddsgen cyclonedds-dev cyclonedds-tools
   libgmsh-dev gmsh libzstd-dev zlib1g-dev
-  libmetis-dev
+  libmetis-dev libopenmpi-dev openmpi-bin
   python3-vtk9 python3-matplotlib
   openssl
   clang libclang-rt-14-dev

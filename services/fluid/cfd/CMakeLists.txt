@@ -2,8 +2,9 @@
 #   mesh/     fluid_cfd_mesh     elements, the face-based mesh, checks, renumbering, Gmsh, VTU
 #   sliding/  fluid_cfd_sliding  rotating zones and their non-conforming interfaces
 #   solver/   fluid_cfd_solver   physics, Roe flux, gradients, limiters, residual, dual time
-# fluid_cfd is all three, for the suites that test the solver whole.
-foreach(room mesh sliding solver)
+#   parallel/ fluid_cfd_parallel the halo exchange over MPI ranks (issue 11; Open MPI)
+# fluid_cfd is the first three, for the suites that test the solver whole.
+foreach(room mesh sliding solver parallel)
   add_subdirectory(${room})
 endforeach()
 add_library(fluid_cfd INTERFACE)

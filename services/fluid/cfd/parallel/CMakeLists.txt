@@ -1,0 +1,4 @@
+# fluid_cfd_parallel: the fluid over MPI ranks (issue 11): the halo exchange of a decomposed
+# mesh (cfd/partition.hpp makes the parts). Open MPI from Debian (libopenmpi-dev).
+fluid_room(fluid_cfd_parallel)
+target_link_libraries(fluid_cfd_parallel PUBLIC fluid_cfd_mesh MPI::MPI_CXX)
