@@ -1,12 +1,12 @@
 # recorder: the flight's observers and what they write (README.md beside this file). One job
 # per library, each with its include folder; the programs include only those.
-#   flight_analysis   analysis/   the paper's numbers from samples (circle fit), pure numerics
+#   flight_analysis   analysis/   the paper's numbers from samples (circle fit, force balance), pure numerics
 #   flight_log        flight_log/ a step's record, the status rule, history.csv, summary.json
 #   flight_mcap       mcap/       the MCAP file format (no DDS)
 #   flight_recording  recording/  the flight's topics as MCAP schemas and channels
 #   flight_report_lib report/     the paper's figures and numbers from a recording (no DDS)
 #   flight_monitor_lib, flight_recorder_lib, flight_replay_lib: the programs' DDS services
-add_library(flight_analysis STATIC analysis/src/flight_summary.cpp)
+add_library(flight_analysis STATIC analysis/src/flight_summary.cpp analysis/src/turn_forces.cpp)
 target_include_directories(flight_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/analysis/include)
 target_link_libraries(flight_analysis PUBLIC Eigen3::Eigen)
 flight_warnings(flight_analysis)
@@ -70,5 +70,7 @@ add_executable(flight_report report/main.cpp)
 target_link_libraries(flight_report PRIVATE flight_report_lib flight_common CLI11::CLI11)
 target_compile_definitions(flight_report PRIVATE
   FLIGHT_REPORT_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/report/plot_report.py"
-  FLIGHT_REPORT_DEFAULT_SCENARIO="${PROJECT_SOURCE_DIR}/scenarios/turn.json")
+  FLIGHT_REPORT_DEFAULT_SCENARIO="${PROJECT_SOURCE_DIR}/scenarios/turn.json"
+  FLIGHT_REPORT_DEFAULT_VEHICLE="${PROJECT_SOURCE_DIR}/vehicles/sd03.json"
+  FLIGHT_REPORT_PAPER_TABLE="${CMAKE_CURRENT_SOURCE_DIR}/report/data/paper_table.json")
 flight_warnings(flight_report)

@@ -7,7 +7,7 @@ add_test(NAME Report.fly_turn COMMAND bash ${report_test} fly_turn ${report_flig
 set_tests_properties(Report.fly_turn PROPERTIES FIXTURES_SETUP report_turn
   ENVIRONMENT "FLIGHT_BUILD_DIR=${PROJECT_BINARY_DIR}" TIMEOUT 300)
 foreach(case report_radius_equals_monitor_radius report_figures_are_png_files
-             report_fails_naming_a_damaged_recording)
+             report_draws_fig6b_from_the_recorded_flight report_fails_naming_a_damaged_recording)
   add_test(NAME Report.${case} COMMAND bash ${report_test} ${case} ${report_flight})
   set_tests_properties(Report.${case} PROPERTIES FIXTURES_REQUIRED report_turn
     ENVIRONMENT "FLIGHT_BUILD_DIR=${PROJECT_BINARY_DIR}" TIMEOUT 120)
@@ -15,6 +15,8 @@ endforeach()
 
 add_executable(flight_report_tests flight_report_test.cpp)
 target_link_libraries(flight_report_tests PRIVATE flight_report_lib flight_mcap GTest::gtest_main)
+target_compile_definitions(flight_report_tests PRIVATE
+  FLIGHT_REPORT_PAPER_TABLE="${PROJECT_SOURCE_DIR}/services/recorder/report/data/paper_table.json")
 flight_warnings(flight_report_tests)
 gtest_discover_tests(flight_report_tests)
 
@@ -25,3 +27,9 @@ target_link_libraries(one_radius_tests PRIVATE flight_monitor_lib flight_recorde
 target_compile_definitions(one_radius_tests PRIVATE FLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 flight_warnings(one_radius_tests)
 gtest_discover_tests(one_radius_tests)
+
+# The turn's force balance on a synthetic history with known forces (issue 12).
+add_executable(turn_forces_tests turn_forces_test.cpp)
+target_link_libraries(turn_forces_tests PRIVATE flight_analysis flight_common GTest::gtest_main)
+flight_warnings(turn_forces_tests)
+gtest_discover_tests(turn_forces_tests)

@@ -3,6 +3,7 @@
 #include "report/flight_report.hpp"
 
 #include "flight/frames.hpp"
+#include "flight/json_config.hpp"
 #include "mcap/writer.hpp"
 
 #include <gtest/gtest.h>
@@ -52,6 +53,17 @@ CirclePoint circle_point(std::uint64_t k) {
   const double drag_n = 123.0;
   p.loads.force = {-centripetal_n * std::sin(angle) - drag_n * std::cos(angle), mass_kg * 9.80665,
                    centripetal_n * std::cos(angle) - drag_n * std::sin(angle)};
+  // The split: the airframe takes the drag, the eight rotors the rest, an eighth each; their
+  // thrust is its part along the rotor axis, the remainder is in-plane (the circle needs
+  // m v^2 / R sideways, a 30 deg tilt of the thrust that carries m g gives m g tan 30 deg).
+  p.loads.fuselage_force = {-drag_n * std::cos(angle), 0.0, -drag_n * std::sin(angle)};
+  const Eigen::Vector3d rotors(p.loads.force[0] - p.loads.fuselage_force[0], p.loads.force[1],
+                               p.loads.force[2] - p.loads.fuselage_force[2]);
+  const Eigen::Vector3d axis = q * Eigen::Vector3d::UnitY();
+  for (std::size_t i = 0; i < 8; ++i) {
+    p.loads.rotor_force[i] = {rotors.x() / 8.0, rotors.y() / 8.0, rotors.z() / 8.0};
+    p.loads.rotor_thrust[i] = rotors.dot(axis) / 8.0;
+  }
   return p;
 }
 
@@ -100,12 +112,61 @@ analysis::SummaryInputs turn_inputs() {
   return in;
 }
 
-TEST(FlightReport, CentripetalForceIsTheHorizontalAerodynamicForceNormalToTheVelocity) {
-  for (std::uint64_t k : {0u, 150u, 400u}) {
-    const CirclePoint p = circle_point(k);
-    EXPECT_NEAR(report::centripetal_force_n(p.state, p.loads),
-                mass_kg * speed_m_s * speed_m_s / circle_radius_m, 1e-9);
+// On the level circle flown at the bank, the force towards the centre is m v^2 / R (the drag
+// along -v does not count), it predicts R, and of the shortfall from m g tan(bank) only the
+// rotors' in-plane part is left: no roll, pitch, sideslip, path, airframe or altitude term.
+TEST(FlightReport, ForceBalanceOfARecordedCircleFindsItsRadiusAndNoOtherCause) {
+  const std::string path = temp_path("balance.mcap");
+  write_circle_recording(path, true);
+  const report::RecordedFlight flight = report::read_flight(path, bank_rad);
+  analysis::SummaryInputs in = turn_inputs();
+  in.mass_kg = mass_kg;
+  const analysis::FlightSummary s = analysis::summarize(report::trajectory(flight), in);
+  ASSERT_TRUE(s.force_balance.has_value());
+  const analysis::TurnForceBalance& b = *s.force_balance;
+  const double centripetal = mass_kg * speed_m_s * speed_m_s / circle_radius_m;
+  EXPECT_NEAR(b.centripetal_mean_n, centripetal, 1e-6);
+  EXPECT_NEAR(b.centripetal_std_n, 0.0, 1e-3);
+  EXPECT_NEAR(b.predicted_radius_m, circle_radius_m, 1e-6);
+  EXPECT_NEAR(b.mv2_over_r_mean_n, centripetal, 1e-6);
+  for (double term : {b.terms.roll, b.terms.pitch, b.terms.sideslip, b.terms.path, b.terms.airframe,
+                      b.terms.altitude_change, b.terms.residual})
+    EXPECT_NEAR(term, 0.0, 1e-6);
+  EXPECT_NEAR(b.terms.rotor_in_plane, mass_kg * 9.80665 * std::tan(bank_rad) - centripetal, 1e-6);
+
+  // summary.json carries it, and summary.md's table reads it by its key.
+  report::ReportInputs inputs;
+  inputs.summary = in;
+  inputs.paper = report::load_paper_table(FLIGHT_REPORT_PAPER_TABLE);
+  const nlohmann::json document = report::summary_document(flight, s, inputs);
+  EXPECT_NEAR(report::summary_value(document, "force_balance.predicted_radius_m").value(), circle_radius_m, 1e-6);
+  EXPECT_FALSE(report::summary_value(document, "force_balance.no_such_key").has_value());
+  EXPECT_EQ(document.at("paper").at("turning_radius_m").get<double>(), 59.8);
+  const std::string md = temp_path("summary.md");
+  report::write_summary_md(flight, document, inputs, md);
+  std::ifstream in_md(md);
+  const std::string text((std::istreambuf_iterator<char>(in_md)), std::istreambuf_iterator<char>());
+  char row[128];
+  std::snprintf(row, sizeof row, "| r_pred = m <v^2> / <F_c> [m] | %.2f |", circle_radius_m);
+  EXPECT_NE(text.find(row), std::string::npos) << text;
+  EXPECT_NE(text.find("| turning radius, least-squares fit [m] | 40.00 | 59.8 | sec. 4, fig. 6(a) |"), std::string::npos)
+      << text;
+  std::filesystem::remove(path);
+  std::filesystem::remove(md);
+}
+
+TEST(FlightReport, PaperTableWithABadFormatIsRefusedNamingFileAndKey) {
+  const std::string path = temp_path("table.json");
+  std::ofstream(path) << R"({"description": "", "reference": "r", "rows": [
+      {"key": "k", "label": "l", "format": "%d", "paper_text": "-", "source": ""}]})";
+  try {
+    (void)report::load_paper_table(path);
+    FAIL() << "a %d format was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("format"), std::string::npos) << e.what();
   }
+  std::filesystem::remove(path);
 }
 
 class RecordedCircle : public testing::TestWithParam<bool> {};

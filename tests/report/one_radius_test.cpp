@@ -5,6 +5,7 @@
 // turn's start later than the state's bank does, so using it or not gives radii metres apart.
 #include "flight/frames.hpp"
 #include "flight/scenario.hpp"
+#include "flight/vehicle.hpp"
 #include "flight_log/flight_log.hpp"
 #include "monitor/monitor.hpp"
 #include "recorder/recorder.hpp"
@@ -26,6 +27,8 @@ using namespace flight;
 using namespace std::chrono_literals;
 
 const std::string scenario_path = std::string(FLIGHT_SOURCE_DIR) + "/scenarios/turn.json";
+const std::string vehicle_path = std::string(FLIGHT_SOURCE_DIR) + "/vehicles/sd03.json";
+const double mass_kg = load_vehicle(vehicle_path).mass_kg;  // what the monitor reads
 constexpr double dt_s = 0.01;
 constexpr std::uint64_t last_step = 600;
 constexpr std::uint64_t status_turn_step = 300;  // the status's turn phase starts here
@@ -69,9 +72,9 @@ double expected_radius(bool with_status, const Scenario& scenario) {
     const Step s = spiral_step(k, scenario.plan.bank_rad);
     flight_log::StepRecord r{s.state, s.command, std::nullopt, s.loads};
     if (with_status) r.status = s.status;
-    samples.push_back(flight_log::trajectory_sample(s.state, flight_log::status_of(r, scenario.plan.bank_rad)));
+    samples.push_back(flight_log::trajectory_sample(s.state, flight_log::status_of(r, scenario.plan.bank_rad), s.loads));
   }
-  return analysis::summarize(samples, flight_log::summary_inputs(scenario)).turning_radius_m;
+  return analysis::summarize(samples, flight_log::summary_inputs(scenario, mass_kg)).turning_radius_m;
 }
 
 // The built-in roles' writers, one participant; AutopilotStatus only if the autopilot publishes it.
@@ -149,6 +152,7 @@ TEST_P(OneFlightOneRadius, MonitorAndReportUseTheExternalAutopilotsStatusAlike) 
   m.service.bus.vendor = "inproc";
   m.service.bus.domain_id = domain;
   m.service.scenario_path = scenario_path;
+  m.service.vehicle_path = vehicle_path;
   m.out_dir = dir.string();
   m.progress = false;
   m.autopilot_status = false;  // as flight.sh --external-autopilot runs it
@@ -171,8 +175,12 @@ TEST_P(OneFlightOneRadius, MonitorAndReportUseTheExternalAutopilotsStatusAlike) 
   const report::RecordedFlight flight = report::read_flight(r.out_path, bank_rad);
   EXPECT_EQ(flight.autopilot_status_recorded, with_status);
   const analysis::FlightSummary from_report =
-      analysis::summarize(report::trajectory(flight), flight_log::summary_inputs(scenario));
+      analysis::summarize(report::trajectory(flight), flight_log::summary_inputs(scenario, mass_kg));
   EXPECT_EQ(from_monitor.turning_radius_m, from_report.turning_radius_m);
+  // The force balance too, bit for bit: the same samples through the same rule.
+  ASSERT_TRUE(from_monitor.force_balance && from_report.force_balance);
+  EXPECT_EQ(from_monitor.force_balance->centripetal_mean_n, from_report.force_balance->centripetal_mean_n);
+  EXPECT_EQ(from_monitor.force_balance->terms.sum(), from_report.force_balance->terms.sum());
   EXPECT_EQ(from_monitor.section_samples, from_report.section_samples);
   EXPECT_NEAR(from_monitor.turning_radius_m, with_status ? radius_with : radius_without, 1e-9);
 

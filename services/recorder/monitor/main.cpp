@@ -29,5 +29,9 @@ int main(int argc, char** argv) {
                 s.turning_radius_m, s.theory_radius_m, s.theory_radius_flown_m,
                 ms_to_kmh(s.section_mean_speed_m_s), s.section_mean_roll_deg);
     std::printf("altitude             %8.2f .. %.2f m\n", s.altitude_min_m, s.altitude_max_m);
+    if (s.force_balance)
+      std::printf("centripetal force    %8.0f N  (std %.0f N; m g tan(bank) %.0f N); r = m v^2 / F_c = %.2f m\n",
+                  s.force_balance->centripetal_mean_n, s.force_balance->centripetal_std_n,
+                  s.force_balance->coordinated_n, s.force_balance->predicted_radius_m);
   });
 }

@@ -1,10 +1,12 @@
-// flight_report RECORDING.mcap --out DIR [--scenario FILE]: the paper's numbers and figures from
-// a recording. Writes series.csv, summary.json and summary.md, then runs plot_report.py for the
+// flight_report RECORDING.mcap --out DIR [--scenario FILE] [--vehicle FILE]: the paper's numbers
+// and figures from a recording. Writes series.csv, summary.json and summary.md (with the turn's
+// force balance, whose mass comes from the vehicle file), then runs plot_report.py for the
 // PNG figures. See include/report/flight_report.hpp. Exit status 3 (after writing everything)
 // when the recording does not cover the flight (summary.json's coverage says what is missing).
 #include "report/flight_report.hpp"
 
 #include "flight/scenario.hpp"
+#include "flight/vehicle.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -44,11 +46,16 @@ void run_plot_script(const std::string& python, const std::string& script, const
 int main(int argc, char** argv) {
   CLI::App app{"flight report: the paper's figures and numbers from a recording (flight.mcap)"};
   std::string recording, out_dir, scenario_path = FLIGHT_REPORT_DEFAULT_SCENARIO;
+  std::string vehicle_path = FLIGHT_REPORT_DEFAULT_VEHICLE, paper_table = FLIGHT_REPORT_PAPER_TABLE;
   std::string python = "/usr/bin/python3", plot_script = FLIGHT_REPORT_PLOT_SCRIPT;
   bool figures = true;
   app.add_option("recording", recording, "the recorded flight (MCAP)")->required();
   app.add_option("--out", out_dir, "output folder")->required();
   app.add_option("--scenario", scenario_path, "the scenario the flight flew (RunInfo names it, not its file)")
+      ->capture_default_str();
+  app.add_option("--vehicle", vehicle_path, "the vehicle the flight flew (its mass for the force balance)")
+      ->capture_default_str();
+  app.add_option("--paper-table", paper_table, "the comparison table's rows and the paper's numbers")
       ->capture_default_str();
   app.add_option("--python", python, "Python with matplotlib")->capture_default_str();
   app.add_option("--plot-script", plot_script, "the figure script")->capture_default_str();
@@ -58,14 +65,22 @@ int main(int argc, char** argv) {
     const flight::Scenario scenario = flight::load_scenario(scenario_path);
     flight::report::ReportInputs inputs;
     inputs.scenario_path = scenario_path;
-    inputs.summary = flight::flight_log::summary_inputs(scenario);
+    inputs.vehicle_path = vehicle_path;
+    const flight::Vehicle vehicle = flight::load_vehicle(vehicle_path);
+    inputs.summary = flight::flight_log::summary_inputs(scenario, vehicle.mass_kg);
+    inputs.paper = flight::report::load_paper_table(paper_table);
 
     const auto flight = flight::report::read_flight(recording, scenario.plan.bank_rad);
+    // A force balance with another vehicle's mass would be wrong without saying so.
+    if (flight.run_info && flight.run_info->vehicle != vehicle.name.substr(0, 64))
+      throw ReportError(recording + ": flown with vehicle \"" + flight.run_info->vehicle + "\", but " + vehicle_path +
+                        " is \"" + vehicle.name + "\" (give the flight's file with --vehicle)");
     const auto summary = analysis::summarize(flight::report::trajectory(flight), inputs.summary);
     make_output_folder(out_dir);
-    flight::report::write_series_csv(flight, out_dir + "/series.csv");
-    flight::report::write_summary_json(flight, summary, inputs, out_dir + "/summary.json");
-    flight::report::write_summary_md(flight, summary, inputs, out_dir + "/summary.md");
+    const nlohmann::json document = flight::report::summary_document(flight, summary, inputs);
+    flight::report::write_series_csv(flight, summary, inputs, out_dir + "/series.csv");
+    flight::report::write_summary_json(document, out_dir + "/summary.json");
+    flight::report::write_summary_md(flight, document, inputs, out_dir + "/summary.md");
     if (figures) run_plot_script(python, plot_script, out_dir);
     std::printf("flight_report: radius %.2f m (theory %.1f m, %.2f m at the flown speed and roll); "
                 "wrote %s/{series.csv,summary.json,summary.md%s}\n",

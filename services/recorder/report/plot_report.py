@@ -3,7 +3,11 @@
 
     plot_report.py DIR     reads DIR/series.csv and DIR/summary.json (written by flight_report)
                            and writes DIR/fig4_trajectory.png, fig5a_attitude_speed.png,
-                           fig5b_handling_altitude.png and fig6_turn_fit.png.
+                           fig5b_handling_altitude.png, fig6_turn_fit.png ((a) the fitted circle,
+                           (b) the centripetal force and m v^2 / r, as the paper's fig. 6; (b)
+                           alone in fig6b_centripetal_force.png) and
+                           fig6c_force_balance.png (the shortfall of the centripetal force from
+                           m g tan(bank) by cause, analysis/turn_forces.hpp).
 
 Needs matplotlib (Debian: python3-matplotlib). Exits non-zero with a message naming the file.
 """
@@ -86,6 +90,12 @@ def fig5a_attitude_speed(s, summary, out_dir):
     lines = ax.get_legend_handles_labels()
     speed_lines = speed_ax.get_legend_handles_labels()
     ax.legend(lines[0] + speed_lines[0], lines[1] + speed_lines[1], loc="upper left")
+    if summary.get("roll_overshoot_time_s", -1) > 0:
+        ax.annotate("roll past level after the turn: %.1f deg" % summary["roll_overshoot_after_turn_deg"],
+                    (summary["roll_overshoot_time_s"], -summary["roll_overshoot_after_turn_deg"]
+                     * np.sign(summary["bank_deg"])),
+                    xytext=(0, -28), textcoords="offset points", ha="center", fontsize=8,
+                    arrowprops={"arrowstyle": "->", "lw": 0.8})
     ax.set_title("Fig. 5(a): attitude and forward speed; target speed at %.2f s (paper ~9 s)"
                  % summary["time_to_target_speed_s"])
     save(fig, out_dir, "fig5a_attitude_speed.png")
@@ -105,6 +115,12 @@ def fig5b_handling_altitude(s, summary, out_dir):
     lines = ax.get_legend_handles_labels()
     altitude_lines = altitude_ax.get_legend_handles_labels()
     ax.legend(lines[0] + altitude_lines[0], lines[1] + altitude_lines[1], loc="upper left")
+    if summary.get("altitude_loss_time_s", -1) > 0:
+        altitude_ax.axvline(summary["altitude_loss_time_s"], color="k", ls=":", lw=0.8)
+        altitude_ax.annotate("lowest: -%.2f m at %.2f s (paper: ~14 s)"
+                             % (summary["altitude_loss_m"], summary["altitude_loss_time_s"]),
+                             (summary["altitude_loss_time_s"], summary["altitude_min_m"]),
+                             xytext=(6, 6), textcoords="offset points", fontsize=8)
     ax.set_title("Fig. 5(b): handling values and altitude (%.2f .. %.2f m)"
                  % (summary["altitude_min_m"], summary["altitude_max_m"]))
     save(fig, out_dir, "fig5b_handling_altitude.png")
@@ -127,29 +143,83 @@ def fig6_turn_fit(s, summary, out_dir):
         ax.set_title("(a) trajectory: no banked section to fit")
     ax.legend(loc="upper left")
 
-    turn = s["phase"] == TURN_PHASE
-    window = turn if turn.any() else np.ones_like(turn, dtype=bool)
-    t = s["time_s"][window]
-    force = s["centripetal_force_N"][window]
-    force_ax.plot(t, force, color="C0", lw=1.3, label="centripetal force (aerodynamic, horizontal, normal to v)")
-    force_ax.plot(t, s["lift_tan_roll_N"][window], color="C1", ls="--", lw=1.0,
-                  label="vertical force x tan(roll) (coordinated turn)")
-    # The fitted section: the turn once |roll| reached 95 % of the bank (analysis::summarize's rule).
-    banked = np.abs(s["roll_deg"][window]) >= 0.95 * summary["bank_deg"]
-    if banked.any():
-        banked_force = force[np.argmax(banked):]
-        mean = banked_force.mean()
-        force_ax.axhline(mean, color="k", ls=":", lw=1.0,
-                         label="fitted section: mean %.0f N, %.0f .. %.0f N (paper: ~10 %% fluctuation)"
-                         % (mean, banked_force.min(), banked_force.max()))
-    force_ax.set_xlabel("time [s]")
-    force_ax.set_ylabel("force [N]")
-    force_ax.grid(True, lw=0.5)
-    force_ax.legend(loc="lower center")
-    force_ax.set_title("(b) centripetal force over the turn")
+    fig6b_centripetal_force(force_ax, s, summary)
     fig.suptitle("Fig. 6: turning radius by least squares against r = v^2 / (g tan %.0f deg)"
                  % summary["bank_deg"])
     save(fig, out_dir, "fig6_turn_fit.png")
+    # (b) alone too, larger, for reading the fluctuation.
+    fig, force_ax = plt.subplots(figsize=(10, 5.5))
+    fig6b_centripetal_force(force_ax, s, summary)
+    save(fig, out_dir, "fig6b_centripetal_force.png")
+
+
+def fig6b_centripetal_force(ax, s, summary):
+    """The paper's fig. 6(b): the aerodynamic force towards the fitted centre over the turn, and
+    m v^2 / r; the fitted section's mean and standard deviation (summary.json force_balance)."""
+    turn = s["phase"] == TURN_PHASE
+    window = turn if turn.any() else np.ones_like(turn, dtype=bool)
+    t = s["time_s"][window]
+    ax.plot(t, s["centripetal_force_N"][window], color="C0", lw=1.3,
+            label="centripetal force F_c (aerodynamic, towards the fitted centre)")
+    ax.plot(t, s["mv2_over_r_N"][window], color="C2", lw=1.1, label="m v^2 / r (r fitted)")
+    ax.plot(t, s["mg_tan_roll_N"][window], color="C1", ls="--", lw=1.0,
+            label="m g tan(roll) (coordinated turn at the flown roll)")
+    balance = summary.get("force_balance")
+    if balance:
+        mean, std = balance["centripetal_mean_N"], balance["centripetal_std_N"]
+        banked = np.abs(s["roll_deg"][window]) >= 0.95 * abs(summary["bank_deg"])
+        start = t[np.argmax(banked)] if banked.any() else t[0]
+        ax.axhspan(mean - std, mean + std, xmin=0, xmax=1, color="C0", alpha=0.12, lw=0)
+        ax.axhline(mean, color="C0", ls=":", lw=1.0,
+                   label="fitted section (from %.2f s): mean %.0f N, std %.0f N (%.1f %%; paper ~10 %%)"
+                   % (start, mean, std, balance["centripetal_fluctuation_percent"]))
+        ax.axhline(balance["coordinated_N"], color="k", ls="-.", lw=0.8,
+                   label="m g tan(%.0f deg) = %.0f N" % (summary["bank_deg"], balance["coordinated_N"]))
+        ax.set_title("(b) centripetal force over the turn: r = m <v^2> / <F_c> = %.2f m (fitted %.2f m)"
+                     % (balance["predicted_radius_m"], summary["turning_radius_m"]))
+    else:
+        ax.set_title("(b) centripetal force over the turn (no force balance: no fitted section)")
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("force [N]")
+    ax.grid(True, lw=0.5)
+    ax.legend(loc="lower center", fontsize=8)
+
+
+TERMS = [("roll", "roll (flown vs planned bank)"), ("pitch", "pitch"), ("sideslip", "sideslip"),
+         ("path_off_circle", "path off the fitted circle"), ("rotor_in_plane", "rotor in-plane forces"),
+         ("airframe", "airframe force"), ("altitude_change", "altitude change (vertical imbalance)"),
+         ("residual", "residual")]
+
+
+def fig6c_force_balance(summary, out_dir):
+    """The shortfall m g tan(bank) - <F_c> by cause (analysis/turn_forces.hpp), as bars."""
+    balance = summary.get("force_balance")
+    fig, ax = plt.subplots(figsize=(10, 5.5))
+    if not balance:
+        ax.text(0.5, 0.5, "no force balance: no fitted section of the turn", ha="center", va="center")
+        ax.set_axis_off()
+        save(fig, out_dir, "fig6c_force_balance.png")
+        return
+    terms = balance["shortfall_terms_N"]
+    labels = [label for _, label in TERMS] + ["shortfall (the sum)"]
+    values = [terms[key] for key, _ in TERMS] + [balance["shortfall_N"]]
+    colors = ["C3" if v > 0 else "C0" for v in values[:-1]] + ["k"]
+    y = np.arange(len(values))[::-1]
+    ax.barh(y, values, color=colors)
+    for yi, v in zip(y, values):
+        ax.annotate("%+.1f N" % v, (v, yi), xytext=(4 if v >= 0 else -4, 0), textcoords="offset points",
+                    ha="left" if v >= 0 else "right", va="center", fontsize=8)
+    ax.set_yticks(y)
+    ax.set_yticklabels(labels)
+    ax.margins(x=0.18)  # room for the values beside the bars
+    ax.axvline(0.0, color="k", lw=0.8)
+    ax.set_xlabel("[N] > 0: takes centripetal force away from m g tan(bank)")
+    ax.grid(True, axis="x", lw=0.5)
+    ax.set_title("Force balance over the fitted section: m g tan(%.0f deg) = %.0f N, <F_c> = %.0f N;\n"
+                 "r_pred = m <v^2> / <F_c> = %.2f m, fitted %.2f m, theory %.2f m"
+                 % (summary["bank_deg"], balance["coordinated_N"], balance["centripetal_mean_N"],
+                    balance["predicted_radius_m"], summary["turning_radius_m"], summary["theory_radius_m"]))
+    save(fig, out_dir, "fig6c_force_balance.png")
 
 
 def main(argv):
@@ -171,6 +241,7 @@ def main(argv):
     fig5a_attitude_speed(s, summary, out_dir)
     fig5b_handling_altitude(s, summary, out_dir)
     fig6_turn_fit(s, summary, out_dir)
+    fig6c_force_balance(summary, out_dir)
 
 
 if __name__ == "__main__":

@@ -63,12 +63,20 @@ double coordinated_turn_radius(double speed_m_s, double bank_rad, double gravity
 namespace {
 constexpr double deg_per_rad = 180.0 / 3.14159265358979323846;
 constexpr std::uint32_t turn_phase = 1;
+
+// The sample's forces at the sample's position (one position for the fit and the balance).
+ForceSample with_position(const TrajectorySample& p) {
+  ForceSample f = p.forces;
+  f.x_m = p.x_m;
+  f.z_m = p.z_m;
+  return f;
+}
 }  // namespace
 
 void SummaryAccumulator::add(const TrajectorySample& p) {
   Scalars& s = scalars_;
   if (s.samples == 0) {
-    s.altitude_min_m = s.altitude_max_m = p.y_m;
+    s.altitude_min_m = s.altitude_max_m = s.altitude_start_m = p.y_m;
     s.first_x_m = p.x_m;
   }
   ++s.samples;
@@ -76,20 +84,32 @@ void SummaryAccumulator::add(const TrajectorySample& p) {
       std::abs(p.forward_speed_m_s - inputs_.target_speed_m_s) < inputs_.speed_tolerance_m_s)
     s.time_to_target_speed_s = p.time_s;
   s.peak_roll_rad = std::max(s.peak_roll_rad, std::abs(p.roll_rad));
-  s.altitude_min_m = std::min(s.altitude_min_m, p.y_m);
+  if (p.y_m < s.altitude_min_m) {
+    s.altitude_min_m = p.y_m;
+    s.altitude_min_time_s = p.time_s;
+  }
   s.altitude_max_m = std::max(s.altitude_max_m, p.y_m);
-  if (s.turn_ended) return;
+  if (s.turn_ended) {
+    // Past level, away from the turn's side.
+    const double past_level = (inputs_.bank_rad < 0.0 ? 1.0 : -1.0) * p.roll_rad;
+    if (past_level > s.overshoot_after_rad) {
+      s.overshoot_after_rad = past_level;
+      s.overshoot_time_s = p.time_s;
+    }
+    return;
+  }
   if (p.phase == turn_phase) s.turned = true;
   // The distance in x runs to the first sample after the turn (or the last one).
   s.distance_end_x_m = p.x_m;
   if (s.turned && p.phase != turn_phase) {
     s.turn_ended = true;
+    s.turn_end_time_s = p.time_s;
     return;
   }
   // The banked section of the turn phase.
   if (p.phase != turn_phase) return;
   if (!s.banked && std::abs(p.roll_rad) >= inputs_.section_roll_fraction * std::abs(inputs_.bank_rad)) s.banked = true;
-  if (s.banked) section_.push_back({p.x_m, p.z_m, p.horizontal_speed_m_s, std::abs(p.roll_rad)});
+  if (s.banked) section_.push_back({with_position(p), p.horizontal_speed_m_s, std::abs(p.roll_rad)});
 }
 
 FlightSummary SummaryAccumulator::result() const {
@@ -102,13 +122,18 @@ FlightSummary SummaryAccumulator::result() const {
   s.altitude_min_m = sc.altitude_min_m;
   s.altitude_max_m = sc.altitude_max_m;
   s.distance_x_m = sc.distance_end_x_m - sc.first_x_m;
+  s.altitude_loss_m = sc.altitude_start_m - sc.altitude_min_m;
+  s.altitude_loss_time_s = sc.altitude_min_time_s;
+  s.turn_end_time_s = sc.turn_end_time_s;
+  s.roll_overshoot_after_turn_deg = sc.overshoot_after_rad * deg_per_rad;
+  s.roll_overshoot_time_s = sc.overshoot_time_s;
   s.section_samples = section_.size();
   if (section_.size() < 3) return s;
   std::vector<double> xs, zs;
   double speed_sum = 0.0, roll_sum = 0.0;
   for (const SectionPoint& p : section_) {
-    xs.push_back(p.x_m);
-    zs.push_back(p.z_m);
+    xs.push_back(p.forces.x_m);
+    zs.push_back(p.forces.z_m);
     speed_sum += p.horizontal_speed_m_s;
     roll_sum += p.abs_roll_rad;
   }
@@ -122,6 +147,13 @@ FlightSummary SummaryAccumulator::result() const {
   const double mean_roll = roll_sum / n;
   s.section_mean_roll_deg = mean_roll * deg_per_rad;
   s.theory_radius_flown_m = coordinated_turn_radius(s.section_mean_speed_m_s, mean_roll, inputs_.gravity_m_s2);
+  if (inputs_.mass_kg > 0.0) {
+    std::vector<ForceSample> forces;
+    forces.reserve(section_.size());
+    for (const SectionPoint& p : section_) forces.push_back(p.forces);
+    s.force_balance = turn_force_balance(forces, c.center_x, c.center_z, c.radius,
+                                         {inputs_.mass_kg, inputs_.gravity_m_s2, inputs_.bank_rad});
+  }
   return s;
 }
 

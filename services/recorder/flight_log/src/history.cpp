@@ -29,6 +29,8 @@ HistoryWriter::HistoryWriter(const std::string& path)
   for (int i = 0; i < 8; ++i) out_ << ",rotor" << i << "_rad_s";
   out_ << ",fx_N,fy_N,fz_N,tx_Nm,ty_Nm,tz_Nm";
   for (int i = 0; i < 8; ++i) out_ << ",thrust" << i << "_N";
+  // The force's split (the force balance's airframe and rotor terms): fx = airframe + rotors.
+  out_ << ",airframe_fx_N,airframe_fy_N,airframe_fz_N,rotors_fx_N,rotors_fy_N,rotors_fz_N";
   out_ << "\n";
 }
 
@@ -78,6 +80,12 @@ void HistoryWriter::write(const msg::VehicleState& s, const msg::RotorCommand& c
   for (double v : l.force) put(out_, v);
   for (double v : l.torque) put(out_, v);
   for (double v : l.rotor_thrust) put(out_, v);
+  for (double v : l.fuselage_force) put(out_, v);
+  for (int axis = 0; axis < 3; ++axis) {
+    double sum = 0.0;
+    for (const auto& rotor : l.rotor_force) sum += rotor[static_cast<std::size_t>(axis)];
+    put(out_, sum);
+  }
   out_ << "\n";
 }
 

@@ -3,6 +3,7 @@
 #include "flight/frames.hpp"
 #include "flight/json_config.hpp"
 #include "flight/scenario.hpp"
+#include "flight/vehicle.hpp"
 #include "flight_log/flight_log.hpp"
 #include "flight_log/history.hpp"
 
@@ -129,7 +130,7 @@ class SectionFile {
 // figures beside it. Checkpoint k: the history's rows before step k and that state.
 class Log {
  public:
-  Log(const MonitorOptions& o, const service::Checkpoints& checkpoints, const Scenario& scenario)
+  Log(const MonitorOptions& o, const service::Checkpoints& checkpoints, const Scenario& scenario, double mass_kg)
       : checkpoints_(checkpoints),
         bank_rad_(scenario.plan.bank_rad),
         saved_(checkpoints.resume()),
@@ -137,12 +138,12 @@ class Log {
                                                     saved_->at("history_bytes").get<std::uint64_t>())
                         : flight_log::HistoryWriter(o.out_dir + "/history.csv")),
         section_file_(o.service.checkpoint.dir + "/monitor/section.bin"),
-        summary_(flight_log::summary_inputs(scenario)) {
+        summary_(flight_log::summary_inputs(scenario, mass_kg)) {
     if (o.autopilot_status) use_status = true;
     if (!saved_) return;
     const std::string where = checkpoints.path(checkpoints.first_step());
     summary_ = analysis::SummaryAccumulator(
-        flight_log::summary_inputs(scenario),
+        flight_log::summary_inputs(scenario, mass_kg),
         service::from_hex<analysis::SummaryAccumulator::Scalars>(saved_->at("summary").get<std::string>(), where),
         section_file_.resume(saved_->at("section_points").get<std::uint64_t>()));
     fluid_compute_s = saved_->at("fluid_compute_s").get<double>();
@@ -162,7 +163,7 @@ class Log {
   msg::AutopilotStatus add(const flight_log::StepRecord& step) {
     const msg::AutopilotStatus status = flight_log::status_of(step, bank_rad_);
     history_.write(step.state, step.command, status, step.loads);
-    summary_.add(flight_log::trajectory_sample(step.state, status));
+    summary_.add(flight_log::trajectory_sample(step.state, status, step.loads));
     return status;
   }
   void close() { history_.close(); }
@@ -189,6 +190,7 @@ class Log {
 
 analysis::FlightSummary run(const MonitorOptions& o, bus::Participant& participant) {
   const Scenario scenario = load_scenario(o.service.scenario_path);
+  const double mass_kg = load_vehicle(o.service.vehicle_path).mass_kg;  // the force balance's m
   std::filesystem::create_directories(o.out_dir);
 
   // An observer: take messages in batches instead of waking for each (lock-step overhead).
@@ -200,7 +202,7 @@ analysis::FlightSummary run(const MonitorOptions& o, bus::Participant& participa
   const msg::RunInfo info = *in.info.take();
 
   const service::Checkpoints checkpoints(o.service.checkpoint, "monitor");
-  Log log(o, checkpoints, scenario);
+  Log log(o, checkpoints, scenario, mass_kg);
   Progress progress(o.progress, info.step_count, checkpoints.first_step());
   flight_log::StepRecord step;
   for (std::uint64_t k = checkpoints.first_step();; ++k) {

@@ -1,6 +1,7 @@
 #include "report/flight_report.hpp"
 
 #include "flight/frames.hpp"
+#include "flight/json_config.hpp"
 #include "mcap/reader.hpp"
 
 #include <nlohmann/json.hpp>
@@ -97,18 +98,44 @@ void finish(std::ofstream& out, const std::string& path) {
   if (!out) throw ReportError(path + ": write failed");
 }
 
-using flight_log::percent_over;
-
-// The paper's numbers (Takii et al. 2023, section 4, figs. 4-6), beside ours.
-constexpr double paper_radius_m = 59.8;
-constexpr double paper_theory_radius_m = 49.0;
-constexpr double paper_distance_x_m = 140.0;
-constexpr double paper_time_to_target_speed_s = 9.0;
-constexpr const char* paper_reference =
-    "Takii et al. 2023, turning flight of a multirotor flying car (../shared/reference/"
-    "takii2023_turning_flight.md), section 4 and figs. 4-6";
-
 }  // namespace
+
+PaperTable load_paper_table(const std::string& path) {
+  ConfigNode root = ConfigNode::load_file(path);
+  PaperTable table;
+  (void)root.string("description");
+  table.reference = root.string("reference");
+  for (ConfigNode row : root.objects("rows", 1, 200)) {
+    PaperRow r;
+    r.key = row.string("key");
+    r.label = row.string("label");
+    r.format = row.string("format");
+    if (r.format.size() < 2 || r.format[0] != '%' || r.format.find('%', 1) != std::string::npos ||
+        std::string("fgeFGE").find(r.format.back()) == std::string::npos)
+      row.fail("format", "expected one printf conversion of a double (%.2f, %+.1f, %.2g), got \"" + r.format + "\"");
+    if (row.has("paper_value")) r.paper_value = row.number("paper_value", -1e12, 1e12);  // absent: no number
+    r.paper_text = row.string("paper_text");
+    r.source = row.string("source");
+    row.finish();
+    table.rows.push_back(std::move(r));
+  }
+  root.finish();
+  return table;
+}
+
+std::optional<double> summary_value(const nlohmann::json& summary, const std::string& dotted_key) {
+  const nlohmann::json* node = &summary;
+  for (std::size_t start = 0;;) {
+    const std::size_t dot = dotted_key.find('.', start);
+    const std::string key = dotted_key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (!node->is_object() || !node->contains(key)) return std::nullopt;
+    node = &node->at(key);
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  if (!node->is_number()) return std::nullopt;
+  return node->get<double>();
+}
 
 RecordedFlight read_flight(const std::string& path, double bank_rad) {
   if (!std::filesystem::is_regular_file(path)) throw ReportError(path + ": no such recording");
@@ -140,49 +167,55 @@ std::string coverage_warning(const RecordedFlight& flight) {
          "; the figures and numbers cover steps 0 to " + std::to_string(flight.steps.size() - 1) + " only";
 }
 
-double centripetal_force_n(const msg::VehicleState& s, const msg::BodyLoads& l) {
-  const double vx = s.velocity[0], vz = s.velocity[2];
-  const double speed = std::hypot(vx, vz);
-  if (speed <= 0.0) return 0.0;
-  // The unit normal (-vz, vx) / |v| points to the right of the heading in x-z (towards +z at t = 0).
-  return (l.force[2] * vx - l.force[0] * vz) / speed;
-}
-
 std::vector<analysis::TrajectorySample> trajectory(const RecordedFlight& flight) {
   std::vector<analysis::TrajectorySample> samples;
   samples.reserve(flight.steps.size());
   for (const flight_log::StepRecord& r : flight.steps)
-    samples.push_back(flight_log::trajectory_sample(r.state, flight_log::status_of(r, flight.bank_rad)));
+    samples.push_back(flight_log::trajectory_sample(r.state, flight_log::status_of(r, flight.bank_rad), r.loads));
   return samples;
 }
 
-void write_series_csv(const RecordedFlight& flight, const std::string& path) {
+void write_series_csv(const RecordedFlight& flight, const analysis::FlightSummary& summary,
+                      const ReportInputs& in, const std::string& path) {
   std::ofstream out = open_for_writing(path);
   out << "time_s,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg,forward_speed_kmh,throttle_rad_s,"
-         "aileron_rad_s,elevator_rad_s,rudder_rad_s,centripetal_force_N,lift_tan_roll_N,phase\n";
-  char line[512];
+         "aileron_rad_s,elevator_rad_s,rudder_rad_s,centripetal_force_N,mv2_over_r_N,mg_tan_roll_N,"
+         "lift_tan_roll_N,fx_N,fy_N,fz_N,phase\n";
+  const bool fitted = summary.turning_radius_m > 0.0;
+  const double side = in.summary.bank_rad < 0.0 ? -1.0 : 1.0;
+  const double mass = in.summary.mass_kg, weight = mass * in.summary.gravity_m_s2;
+  char line[640];
   for (const flight_log::StepRecord& r : flight.steps) {
     const auto& s = r.state;
     const msg::AutopilotStatus a = flight_log::status_of(r, flight.bank_rad);
-    // What a coordinated turn needs: the vertical force times tan(roll) (DESIGN's comparison in fig. 6).
-    const double lift_tan_roll = r.loads.force[1] * std::tan(a.roll);
+    const analysis::TrajectorySample sample = flight_log::trajectory_sample(s, a, r.loads);
+    const double centripetal =
+        fitted ? analysis::force_towards(sample.forces, summary.fit_center_x_m, summary.fit_center_z_m) : 0.0;
+    const double speed = sample.horizontal_speed_m_s;
+    const double mv2_over_r = fitted ? mass * speed * speed / summary.turning_radius_m : 0.0;
+    // What a coordinated turn at this roll needs: W tan(roll), and the vertical force times tan(roll).
+    const double mg_tan_roll = weight * std::tan(side * sample.forces.roll_rad);
+    const double lift_tan_roll = r.loads.force[1] * std::tan(side * sample.forces.roll_rad);
     std::snprintf(line, sizeof line,
-                  "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%u\n",
+                  "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
+                  "%.17g,%.17g,%.17g,%.17g,%u\n",
                   s.time, s.position[0], s.position[1], s.position[2], rad_to_deg(a.roll),
                   rad_to_deg(a.pitch), rad_to_deg(a.yaw), ms_to_kmh(a.forward_speed), a.throttle,
-                  a.aileron, a.elevator, a.rudder, centripetal_force_n(s, r.loads), lift_tan_roll,
-                  a.phase);
+                  a.aileron, a.elevator, a.rudder, centripetal, mv2_over_r, mg_tan_roll, lift_tan_roll,
+                  r.loads.force[0], r.loads.force[1], r.loads.force[2], a.phase);
     out << line;
   }
   finish(out, path);
 }
 
-void write_summary_json(const RecordedFlight& flight, const analysis::FlightSummary& s,
-                        const ReportInputs& in, const std::string& path) {
+nlohmann::json summary_document(const RecordedFlight& flight, const analysis::FlightSummary& s,
+                                const ReportInputs& in) {
   const msg::VehicleState& last = flight.steps.back().state;
   nlohmann::json j = flight_log::summary_json({flight.run_info, last.step, last.time, flight.autopilot_status_recorded}, s);
   j["recording"] = flight.path;
   j["scenario_file"] = in.scenario_path;
+  j["vehicle_file"] = in.vehicle_path;
+  j["mass_kg"] = in.summary.mass_kg;
   const Coverage& c = flight.coverage;
   j["coverage"] = {{"complete", c.complete},
                    {"steps_recorded", flight.steps.size()},
@@ -194,55 +227,46 @@ void write_summary_json(const RecordedFlight& flight, const analysis::FlightSumm
   j["fit_center_z_m"] = s.fit_center_z_m;
   j["target_speed_kmh"] = ms_to_kmh(in.summary.target_speed_m_s);
   j["bank_deg"] = rad_to_deg(in.summary.bank_rad);
-  j["paper"] = {{"reference", paper_reference},
-                {"turning_radius_m", paper_radius_m},
-                {"theory_radius_m", paper_theory_radius_m},
-                {"radius_vs_theory_percent", percent_over(paper_radius_m, paper_theory_radius_m)},
-                {"distance_x_m", paper_distance_x_m},
-                {"time_to_target_speed_s", paper_time_to_target_speed_s}};
+  nlohmann::json paper = {{"reference", in.paper.reference}};
+  for (const PaperRow& row : in.paper.rows)
+    if (row.paper_value) paper[row.key] = *row.paper_value;
+  j["paper"] = paper;
+  return j;
+}
+
+void write_summary_json(const nlohmann::json& document, const std::string& path) {
   std::ofstream out = open_for_writing(path);
-  out << j.dump(2) << "\n";
+  out << document.dump(2) << "\n";
   finish(out, path);
 }
 
-void write_summary_md(const RecordedFlight& flight, const analysis::FlightSummary& s,
-                      const ReportInputs& in, const std::string& path) {
+void write_summary_md(const RecordedFlight& flight, const nlohmann::json& j, const ReportInputs& in,
+                      const std::string& path) {
   std::ofstream out = open_for_writing(path);
-  char row[256];
-  const auto line = [&](const char* what, const char* ours_format, double ours, const char* paper) {
-    char value[64];
-    std::snprintf(value, sizeof value, ours_format, ours);
-    std::snprintf(row, sizeof row, "| %s | %s | %s |\n", what, value, paper);
-    out << row;
-  };
   out << "# Flight report\n\n";
   if (flight.run_info)
     out << "Scenario `" << flight.run_info->scenario << "`, vehicle `" << flight.run_info->vehicle
         << "`, fidelity `" << flight.run_info->fidelity << "`, run `" << flight.run_info->run_id << "`.\n";
   out << "Recording `" << flight.path << "`, " << flight.steps.size() - 1 << " steps to t = "
-      << flight.steps.back().state.time << " s; scenario file `" << in.scenario_path << "`.\n\n";
-  std::snprintf(row, sizeof row,
-                "Turning radius: least-squares circle through the x-z trajectory over the banked "
-                "section (%zu samples), against r = v^2 / (g tan(bank)).\n\n",
-                s.section_samples);
-  out << row;
-  out << "| quantity | this flight | paper |\n| --- | --- | --- |\n";
-  line("turning radius, fitted [m]", "%.2f", s.turning_radius_m, "59.8");
-  line("theory at the target speed and bank [m]", "%.2f", s.theory_radius_m, "49.0");
-  line("fitted vs theory [%]", "%+.1f", percent_over(s.turning_radius_m, s.theory_radius_m), "+22");
-  line("theory at the flown speed and roll [m]", "%.2f", s.theory_radius_flown_m, "-");
-  line("fitted vs flown theory [%]", "%+.1f", percent_over(s.turning_radius_m, s.theory_radius_flown_m), "-");
-  line("fit rms residual [m]", "%.3f", s.fit_rms_m, "-");
-  line("section mean speed [km/h]", "%.2f", ms_to_kmh(s.section_mean_speed_m_s), "-");
-  line("section mean roll [deg]", "%.2f", s.section_mean_roll_deg, "~30");
-  line("time to target speed [s]", "%.2f", s.time_to_target_speed_s, "~9");
-  line("peak roll [deg]", "%.2f", s.peak_roll_deg, "> 30 (overshoot at the end of the turn)");
-  line("distance in x to the end of the turn [m]", "%.1f", s.distance_x_m, "~140");
-  line("altitude min [m]", "%.2f", s.altitude_min_m, "-");
-  line("altitude max [m]", "%.2f", s.altitude_max_m, "-");
-  out << "\nPaper: " << paper_reference << ".\n\n"
+      << flight.steps.back().state.time << " s; scenario file `" << in.scenario_path << "`, vehicle file `"
+      << in.vehicle_path << "`.\n\n"
+      << "Turning radius: least-squares circle through the x-z trajectory over the banked section (the turn "
+         "phase once |roll| reached 95 % of the bank), against r = v^2 / (g tan(bank)). Centripetal force F_c: "
+         "the aerodynamic force towards the fitted centre; its shortfall from m g tan(bank) split into its "
+         "causes as analysis/turn_forces.hpp defines them (the terms sum to the shortfall; the residual is what "
+         "the bus's split of the force leaves).\n\n";
+  out << "| quantity | this flight | paper | paper's source |\n| --- | --- | --- | --- |\n";
+  for (const PaperRow& row : in.paper.rows) {
+    const std::optional<double> value = summary_value(j, row.key);
+    char cell[64] = "-";
+    // -1 is the summary's "never" (no target speed, no fit, no loss).
+    if (value && *value != -1.0) std::snprintf(cell, sizeof cell, row.format.c_str(), *value);
+    out << "| " << row.label << " | " << cell << " | " << row.paper_text << " | " << row.source << " |\n";
+  }
+  out << "\nPaper: " << in.paper.reference << ".\n\n"
       << "Figures: fig4_trajectory.png, fig5a_attitude_speed.png, fig5b_handling_altitude.png, "
-         "fig6_turn_fit.png; time series in series.csv.\n";
+         "fig6_turn_fit.png ((a) the fitted circle, (b) the centripetal force; (b) alone: fig6b_centripetal_force.png), fig6c_force_balance.png; "
+         "time series in series.csv.\n";
   finish(out, path);
 }
 

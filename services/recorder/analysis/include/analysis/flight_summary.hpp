@@ -2,9 +2,12 @@
 // The paper's numbers from a flown trajectory (its section 4): time to reach the target
 // speed, peak roll, distance travelled in x, and the turning radius from a least-squares
 // circle fit of the x-z trajectory over the banked section, against r = v^2 / (g tan(bank)).
+// With the vehicle's mass, also the turn's force balance (turn_forces.hpp) over that section.
 // Pure numerics on plain samples: the monitor, the report and the tests all use it.
+#include "analysis/turn_forces.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +35,7 @@ struct TrajectorySample {
   double horizontal_speed_m_s = 0.0;        // |(vx, vz)|
   double roll_rad = 0.0;
   std::uint32_t phase = 0;                  // AutopilotStatus phase
+  ForceSample forces;                       // attitude and loads (zeros when not known)
 };
 
 struct FlightSummary {
@@ -48,6 +52,16 @@ struct FlightSummary {
   std::size_t section_samples = 0;
   double altitude_min_m = 0.0, altitude_max_m = 0.0;  // [m] world y over the flight
   double heading_change_deg = 0.0;        // [deg] from the velocity direction, start to end
+  // After the turn (phase 1 ended): the largest roll past level, away from the turn's side
+  // (the paper's overshoot at the end of the turn, fig. 5(a)), and when. 0 / -1: none, or no end.
+  double roll_overshoot_after_turn_deg = 0.0;   // [deg] >= 0
+  double roll_overshoot_time_s = -1.0;          // [s]
+  double turn_end_time_s = -1.0;                // [s] the first sample after the turn phase
+  // The largest fall below the start altitude, and when (the paper: near 14 s, fig. 5(b)).
+  double altitude_loss_m = 0.0;                 // [m] start altitude - lowest altitude, >= 0
+  double altitude_loss_time_s = -1.0;           // [s] time of the lowest altitude (-1: never below the start)
+  // Over the fitted section, with SummaryInputs::mass_kg > 0 and a fitted circle.
+  std::optional<TurnForceBalance> force_balance;
 };
 
 struct SummaryInputs {
@@ -57,6 +71,7 @@ struct SummaryInputs {
   double gravity_m_s2 = 9.80665;
   // The fitted section: turn-phase samples once |roll| first reached this fraction of the bank.
   double section_roll_fraction = 0.95;
+  double mass_kg = 0.0;  // [kg] the vehicle's; 0: no force balance
 };
 
 FlightSummary summarize(const std::vector<TrajectorySample>& samples, const SummaryInputs& inputs);
@@ -69,7 +84,7 @@ class SummaryAccumulator {
  public:
   // One point of the fitted section.
   struct SectionPoint {
-    double x_m = 0.0, z_m = 0.0;
+    ForceSample forces;  // its position, attitude and loads
     double horizontal_speed_m_s = 0.0;
     double abs_roll_rad = 0.0;
   };
@@ -80,6 +95,8 @@ class SummaryAccumulator {
     double peak_roll_rad = 0.0;
     double altitude_min_m = 0.0, altitude_max_m = 0.0;
     double first_x_m = 0.0, distance_end_x_m = 0.0;  // x at the start, and at the turn's end (or now)
+    double altitude_start_m = 0.0, altitude_min_time_s = -1.0;
+    double overshoot_after_rad = 0.0, overshoot_time_s = -1.0, turn_end_time_s = -1.0;
     bool turned = false, turn_ended = false, banked = false;
   };
 

@@ -34,11 +34,13 @@ msg::AutopilotStatus status_from_state(const msg::VehicleState& state, double ba
 // else status_from_state.
 msg::AutopilotStatus status_of(const StepRecord& step, double bank_rad);
 
-analysis::TrajectorySample trajectory_sample(const msg::VehicleState& state,
-                                             const msg::AutopilotStatus& status);
+// The sample of a step: its trajectory from the state and the status, its attitude (the
+// state's Euler angles) and forces from the state and the loads (turn_forces.hpp).
+analysis::TrajectorySample trajectory_sample(const msg::VehicleState& state, const msg::AutopilotStatus& status,
+                                             const msg::BodyLoads& loads);
 
-// The summary's inputs from the scenario's flight plan.
-analysis::SummaryInputs summary_inputs(const Scenario& scenario);
+// The summary's inputs from the scenario's flight plan and the vehicle's mass [kg].
+analysis::SummaryInputs summary_inputs(const Scenario& scenario, double mass_kg);
 
 // What the summary says of the flight besides the paper's numbers.
 struct FlightIdentity {
@@ -51,6 +53,11 @@ struct FlightIdentity {
 // The summary.json document: the flight's identity and the paper's numbers. Callers add what
 // only they know (the monitor its wall time, the report the recording and the paper's values).
 nlohmann::json summary_json(const FlightIdentity& flight, const analysis::FlightSummary& summary);
+
+// summary.json's "force_balance": the balance's numbers, its shortfall's terms, and the fitted
+// radius over the theory's as the product of a speed, a force and a path factor.
+nlohmann::json force_balance_json(const analysis::TurnForceBalance& balance, double fitted_radius_m,
+                                  double theory_radius_m);
 
 // [%] value over reference, 0 when either is not positive (no fitted radius).
 double percent_over(double value, double reference);

@@ -10,6 +10,8 @@
 #include "flight/messages.hpp"
 #include "flight_log/flight_log.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,21 +49,44 @@ class ReportError : public std::runtime_error {
 // has no AutopilotStatus (flight_log::status_of, the monitor's rule for an external autopilot).
 RecordedFlight read_flight(const std::string& path, double bank_rad);
 
-// [N] horizontal part of the aerodynamic force (gravity is vertical) perpendicular to the
-// horizontal velocity, positive towards +z of the heading (the centre of a right turn).
-double centripetal_force_n(const msg::VehicleState& state, const msg::BodyLoads& loads);
-
 std::vector<analysis::TrajectorySample> trajectory(const RecordedFlight& flight);
+
+// One row of the comparison table (report/data/paper_table.json): a summary.json key (a.b for
+// a nested one), its printf format, and the paper's number (none where it gives none).
+struct PaperRow {
+  std::string key, label, format;
+  std::optional<double> paper_value;
+  std::string paper_text, source;
+};
+struct PaperTable {
+  std::string reference;
+  std::vector<PaperRow> rows;
+};
+// Throws flight::ConfigError naming the file and key.
+PaperTable load_paper_table(const std::string& path);
+
+// The value of a dotted key in a summary document ("force_balance.centripetal_mean_N"); none
+// when absent, null or not a number.
+std::optional<double> summary_value(const nlohmann::json& summary, const std::string& dotted_key);
 
 struct ReportInputs {
   analysis::SummaryInputs summary;
   std::string scenario_path;
+  std::string vehicle_path;
+  PaperTable paper;
 };
 
-void write_series_csv(const RecordedFlight& flight, const std::string& path);
-void write_summary_json(const RecordedFlight& flight, const analysis::FlightSummary& summary,
-                        const ReportInputs& inputs, const std::string& path);
-void write_summary_md(const RecordedFlight& flight, const analysis::FlightSummary& summary,
+// series.csv: per step the figures' series; the centripetal force (fig. 6(b)) is the
+// aerodynamic force towards the centre of the summary's fitted circle (0 without one).
+void write_series_csv(const RecordedFlight& flight, const analysis::FlightSummary& summary,
                       const ReportInputs& inputs, const std::string& path);
+// summary.json's document: flight_log::summary_json, the recording's coverage, the fit's
+// centre and the paper's numbers.
+nlohmann::json summary_document(const RecordedFlight& flight, const analysis::FlightSummary& summary,
+                                const ReportInputs& inputs);
+void write_summary_json(const nlohmann::json& document, const std::string& path);
+// summary.md: the table of paper_table.json's rows, this flight beside the paper.
+void write_summary_md(const RecordedFlight& flight, const nlohmann::json& document, const ReportInputs& inputs,
+                      const std::string& path);
 
 }  // namespace flight::report
