@@ -127,6 +127,16 @@ PY
     (( ${#killed[@]} == 5 )) || fail "the flight ended before every role was killed: ${killed[*]}: $(cat "$work/sup.err")"
     (( $(grep -c "restart .* from step" "$work/sup.err") == 5 )) || fail "expected 5 restarts: $(cat "$work/sup.err")"
     cmp "$work/ref/history.csv" "$work/sup/history.csv" || fail "the supervised flight's history differs"
+    # The monitor resumed from its checkpoint (the summary's state and the turn's section with
+    # its forces) gives the uninterrupted flight's summary: radius and force balance alike.
+    /usr/bin/python3 - "$work/ref/summary.json" "$work/sup/summary.json" <<'PY' || fail "the supervised flight's summary differs"
+import json, sys
+ref, sup = (json.load(open(p)) for p in sys.argv[1:3])
+for key in ["turning_radius_m", "section_samples", "altitude_loss_time_s", "roll_overshoot_after_turn_deg"]:
+    if ref[key] != sup[key]: sys.exit(f"FAILED: {key}: {sup[key]!r} resumed, {ref[key]!r} uninterrupted")
+if ref["force_balance"] != sup["force_balance"]:
+    sys.exit(f"FAILED: force_balance: {sup['force_balance']!r} resumed, {ref['force_balance']!r} uninterrupted")
+PY
     check "$work/sup/flight.mcap" --series > "$work/sup.json" || fail "the JS reader refused the recording"
     check "$work/ref/flight.mcap" --series > "$work/ref.json" || fail "the JS reader refused the reference"
     /usr/bin/python3 - "$work/ref.json" "$work/sup.json" <<'PY'

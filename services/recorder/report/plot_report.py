@@ -120,7 +120,7 @@ def fig5b_handling_altitude(s, summary, out_dir):
         altitude_ax.annotate("lowest: -%.2f m at %.2f s (paper: ~14 s)"
                              % (summary["altitude_loss_m"], summary["altitude_loss_time_s"]),
                              (summary["altitude_loss_time_s"], summary["altitude_min_m"]),
-                             xytext=(6, 6), textcoords="offset points", fontsize=8)
+                             xytext=(-6, 6), textcoords="offset points", ha="right", fontsize=8)
     ax.set_title("Fig. 5(b): handling values and altitude (%.2f .. %.2f m)"
                  % (summary["altitude_min_m"], summary["altitude_max_m"]))
     save(fig, out_dir, "fig5b_handling_altitude.png")
