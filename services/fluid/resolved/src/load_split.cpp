@@ -21,13 +21,37 @@ std::vector<WallPatch> wall_patches(const cfd::Mesh& mesh, const cfd::ZoneManife
   std::vector<WallPatch> walls;
   for (std::size_t p = 0; p < mesh.patches.size(); ++p) {
     if (mesh.patches[p].kind != cfd::BoundaryKind::slip_wall) continue;
-    walls.push_back({p, cfd::load_component(manifest.patch(mesh.patches[p].name))});
+    const cfd::ZonePatch& patch = manifest.patch(mesh.patches[p].name);
+    walls.push_back({p, cfd::load_component(patch), patch.role});
   }
   return walls;
 }
 
 cfd::PatchLoads gauge_loads(const cfd::Solver& solver, std::size_t patch_index) {
   return solver.patch_loads(patch_index, cfd::Vec3::Zero(), solver.free_stream()[4]);
+}
+
+RotorThrustTorque thrust_and_shaft_torque(const RotorAxis& rotor, const Eigen::Vector3d& force_N,
+                                          const Eigen::Vector3d& torque_about_origin_Nm) {
+  // Torque about the hub along the spin: the fluid resists the spin, so minus that.
+  const Eigen::Vector3d about_hub = torque_about_origin_Nm - rotor.hub_m.cross(force_N);
+  return {force_N.dot(rotor.axis), -about_hub.dot(rotor.axis) * rotor.spin};
+}
+
+std::vector<RotorThrustTorque> blade_loads(const cfd::Solver& solver, const std::vector<WallPatch>& walls,
+                                           const std::vector<RotorAxis>& rotors, const ReferenceScales& scales) {
+  std::vector<Eigen::Vector3d> force(rotors.size(), Eigen::Vector3d::Zero()), torque = force;
+  for (const WallPatch& wall : walls) {
+    if (wall.role != cfd::PatchRole::blades || wall.component < 0 ||
+        static_cast<std::size_t>(wall.component) >= rotors.size())
+      continue;
+    const cfd::PatchLoads l = gauge_loads(solver, wall.patch);
+    force[static_cast<std::size_t>(wall.component)] += l.force * scales.force_N();
+    torque[static_cast<std::size_t>(wall.component)] += l.torque * scales.torque_Nm();
+  }
+  std::vector<RotorThrustTorque> out;
+  for (std::size_t i = 0; i < rotors.size(); ++i) out.push_back(thrust_and_shaft_torque(rotors[i], force[i], torque[i]));
+  return out;
 }
 
 fluid::AeroLoads split_loads(const cfd::Solver& solver, const std::vector<WallPatch>& walls,
@@ -57,10 +81,9 @@ fluid::AeroLoads split_loads(const cfd::Solver& solver, const std::vector<WallPa
   out.torque_body = out.fuselage_torque_body;
   for (std::size_t i = 0; i < rotors; ++i) {
     const RotorAxis& rotor = rotor_axes[i];
-    out.rotor_thrust_N[i] = rotor_force_body[i].dot(rotor.axis);
-    // Torque about the hub along the spin: the fluid resists the spin, so minus that.
-    const Eigen::Vector3d about_hub = out.rotor_torque_body[i] - rotor.hub_m.cross(rotor_force_body[i]);
-    out.rotor_shaft_torque_Nm[i] = -about_hub.dot(rotor.axis) * rotor.spin;
+    const RotorThrustTorque t = thrust_and_shaft_torque(rotor, rotor_force_body[i], out.rotor_torque_body[i]);
+    out.rotor_thrust_N[i] = t.thrust_N;
+    out.rotor_shaft_torque_Nm[i] = t.shaft_torque_Nm;
     out.rotor_force_world[i] = orientation * rotor_force_body[i];
     force_body += rotor_force_body[i];
     out.torque_body += out.rotor_torque_body[i];

@@ -19,10 +19,12 @@
 
 namespace flight::resolved {
 
-// A wall patch of the mesh and the load component it belongs to: -1 the fuselage, i rotor i.
+// A wall patch of the mesh and the load component it belongs to: -1 the fuselage, i rotor i;
+// and its role (a rotor's blades or its hub column with the column's uncovered flat ends).
 struct WallPatch {
   std::size_t patch = 0;
   int component = -1;
+  cfd::PatchRole role = cfd::PatchRole::fuselage;
 };
 // Every slip-wall patch of the mesh, in patch order; refuses (std::invalid_argument) a patch
 // that the manifest does not know.
@@ -40,6 +42,21 @@ struct RotorAxis {
 // another closes (an upper rotor's hub column goes on as its lower partner's, across their
 // common disc, and the ambient pressure on the missing cap would add p_inf times its area, 3 kN).
 cfd::PatchLoads gauge_loads(const cfd::Solver& solver, std::size_t patch);
+
+// One rotor's thrust along its axis [N] and the shaft torque resisting its spin [N m] from the
+// force [N] and the torque about the origin [N m] on its walls (body frame).
+struct RotorThrustTorque {
+  double thrust_N = 0.0;
+  double shaft_torque_Nm = 0.0;
+};
+RotorThrustTorque thrust_and_shaft_torque(const RotorAxis& rotor, const Eigen::Vector3d& force_N,
+                                          const Eigen::Vector3d& torque_about_origin_Nm);
+
+// Each rotor's blades alone, without its hub column (whose flat ends, where no airframe covers
+// them, carry the pressure difference across the disc): what a rotor test measures on the
+// blades, beside the rotor's loads of split_loads (blades and hub).
+std::vector<RotorThrustTorque> blade_loads(const cfd::Solver& solver, const std::vector<WallPatch>& walls,
+                                           const std::vector<RotorAxis>& rotors, const ReferenceScales& scales);
 
 fluid::AeroLoads split_loads(const cfd::Solver& solver, const std::vector<WallPatch>& walls,
                              const std::vector<RotorAxis>& rotors, const ReferenceScales& scales,
