@@ -141,6 +141,11 @@ TEST(Settling, NoFitWithoutEnoughMeansOrWithoutAnApproach) {
   EXPECT_TRUE(std::isinf(drift.uncertainty));
   EXPECT_FALSE(drift.settled);
   EXPECT_FALSE(estimate_asymptote(geometric(400.0, -1.0, 1.02, 20)).settled);  // moving away
+  // A fit now but none a revolution earlier (a steady drift that just bent): no model part, no fit.
+  const Asymptote bent = estimate_asymptote(std::vector<double>{0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 5.2});
+  EXPECT_EQ(bent.value, 5.2);
+  EXPECT_TRUE(std::isinf(bent.uncertainty));
+  EXPECT_FALSE(bent.settled);
 }
 
 TEST(Settling, RefusesOptionsOutOfRange) {

@@ -114,7 +114,10 @@ Asymptote estimate_asymptote(std::span<const double> means, const SettlingOption
   const double model = before.x - now.x;
   const double extrapolation = o.extrapolation_trust * (now.x - a.last);
   a.uncertainty = std::sqrt(now.noise * now.noise + model * model + extrapolation * extrapolation);
-  if (!std::isfinite(before.noise)) a.uncertainty = infinity;  // the model part is then unknown
+  if (!std::isfinite(now.noise) || !std::isfinite(before.noise)) {  // the model part is then unknown
+    a.value = a.last;
+    a.uncertainty = infinity;
+  }
   a.settled = a.uncertainty <= o.tolerance * std::abs(a.value);
   return a;
 }
