@@ -82,6 +82,9 @@ void add_resolved_flags(CLI::App& app, resolved::ResolvedOptions& r) {
   app.add_option("--mesh-dir", r.mesh_dir, "resolved: flight_mesh output folder (fuselage_zone.msh, rotor_<i>.msh)");
   app.add_option("--spin-up", r.spin_up_s, "resolved: seconds the vehicle is held while the rotors spin up")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_option("--spin-up-settle", r.spin_up_settle_s,
+                 "resolved: hold on after the spin-up, at most this many seconds, until the lift settles (0: no)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
   app.add_option("--inner-iterations", r.inner_iterations, "resolved: pseudo-time iterations per step (at most)")
       ->check(CLI::Range(1, 1000))->capture_default_str();
   app.add_option("--cfl", r.cfl, "resolved: pseudo-time CFL number")->check(CLI::PositiveNumber)->capture_default_str();

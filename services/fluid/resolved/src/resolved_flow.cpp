@@ -8,6 +8,7 @@
 #include "cfd/solver.hpp"
 #include "resolved/flow_checkpoint.hpp"
 #include "resolved/load_split.hpp"
+#include "resolved/settling.hpp"
 #include "resolved/vehicle_zones.hpp"
 
 #include <omp.h>
@@ -15,6 +16,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <numbers>
 
 namespace flight::resolved {
 namespace {
@@ -94,22 +97,72 @@ ResolvedFlow::~ResolvedFlow() = default;
 std::size_t ResolvedFlow::cell_count() const { return static_cast<std::size_t>(parts_->sliding.mesh().cell_count()); }
 double ResolvedFlow::time_s() const { return parts_->solver.time() * scales_.time_s(); }
 
+namespace {
+
+// The spin-up's lift [N] (vertical force of the held vehicle) averaged over each revolution at
+// the hover speed, and the limit those means approach (resolved/settling.hpp), on stderr.
+class RevolutionLift {
+ public:
+  RevolutionLift(double speed_rad_s, double dt_s)
+      : speed_rad_s_(speed_rad_s),
+        steps_per_revolution_(std::max(1L, std::lround(2.0 * std::numbers::pi / (speed_rad_s * dt_s)))) {}
+
+  // One step at the hover speed.
+  void add(double lift_N) {
+    sum_N_ += lift_N;
+    if (++steps_ % steps_per_revolution_ != 0) return;
+    means_N_.push_back(sum_N_ / static_cast<double>(steps_per_revolution_));
+    sum_N_ = 0.0;
+    limit_ = estimate_asymptote(means_N_);
+    std::fprintf(stderr, "fluid: spin-up revolution %zu at %.0f rad/s: lift %.0f N, its limit %.0f +- %.0f N (%s)\n",
+                 means_N_.size(), speed_rad_s_, limit_.last, limit_.value, limit_.uncertainty,
+                 limit_.settled ? "settled" : "not settled");
+  }
+  bool settled() const { return limit_.settled; }
+  const Asymptote& limit() const { return limit_; }
+
+ private:
+  double speed_rad_s_;
+  long steps_per_revolution_;
+  long steps_ = 0;
+  double sum_N_ = 0.0;
+  std::vector<double> means_N_;
+  Asymptote limit_{.uncertainty = std::numeric_limits<double>::infinity()};
+};
+
+}  // namespace
+
 void ResolvedFlow::spin_up(double speed_rad_s, double duration_s, double dt_s) {
   const long steps = std::lround(duration_s / dt_s);
+  const long longest = steps + std::lround(options_.spin_up_settle_s / dt_s);  // the hold's cap
   std::vector<double> speeds(parts_->vehicle.rotors.size());
   const fluid::BodyMotion still;  // held at the origin, at rest
+  RevolutionLift lift(speed_rad_s, dt_s);
   spinning_up_ = true;
-  for (long n = 0; n < steps; ++n) {
+  long done = 0;  // steps taken
+  for (long n = 0; n < longest; ++n) {
     // Linear ramp over the first half, then the hover speed.
     const double fraction = std::min(1.0, 2.0 * static_cast<double>(n + 1) / static_cast<double>(steps));
     std::fill(speeds.begin(), speeds.end(), fraction * speed_rad_s);
     const fluid::AeroLoads l = step(still, speeds, dt_s);
-    if ((n + 1) % std::max(1L, steps / 10) == 0 || n + 1 == steps)
+    if (n < steps && ((n + 1) % std::max(1L, steps / 10) == 0 || n + 1 == steps))
       std::fprintf(stderr, "fluid: spin-up %ld/%ld steps (%.0f rad/s): lift %.0f N, %d inner iterations, residual %.2e -> %.2e\n",
                    n + 1, steps, fraction * speed_rad_s, l.force_world.y(), last_iterations_, last_residual_initial_,
                    last_residual_final_);
+    if (fraction == 1.0) lift.add(l.force_world.y());
+    done = n + 1;
+    // Past the planned spin-up the hold goes on (spin_up_settle_s > 0) until a revolution ends settled.
+    if (done >= steps && (options_.spin_up_settle_s <= 0.0 || lift.settled())) break;
   }
   spinning_up_ = false;
+  const Asymptote& a = lift.limit();
+  const char* why = options_.spin_up_settle_s <= 0.0 ? "as planned (no settling hold asked)"
+                    : a.settled                       ? "the lift settled"
+                                                      : "at the cap of the settling hold, the lift NOT settled";
+  std::fprintf(stderr, "fluid: spin-up released after %.3f s (%.3f s of hold beyond the planned %.3f s), %s: lift %.0f N "
+               "over the last revolution, its limit %.0f +- %.0f N\n", static_cast<double>(done) * dt_s,
+               static_cast<double>(done - steps) * dt_s, static_cast<double>(steps) * dt_s, why, a.last, a.value,
+               a.uncertainty);
 }
 
 fluid::AeroLoads ResolvedFlow::step(const fluid::BodyMotion& motion, std::span<const double> rotor_speed_rad_s,
@@ -135,6 +188,10 @@ fluid::AeroLoads ResolvedFlow::step(const fluid::BodyMotion& motion, std::span<c
 
 fluid::AeroLoads ResolvedFlow::loads(const Eigen::Quaterniond& orientation) const {
   return split_loads(parts_->solver, parts_->walls, parts_->rotors, scales_, orientation);
+}
+
+std::vector<RotorThrustTorque> ResolvedFlow::blade_loads() const {
+  return resolved::blade_loads(parts_->solver, parts_->walls, parts_->rotors, scales_);
 }
 
 void ResolvedFlow::save(const std::string& path) const {

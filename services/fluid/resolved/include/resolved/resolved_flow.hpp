@@ -12,11 +12,15 @@
 //
 // Release: before the first step of the flight, the vehicle is held fixed while the rotors spin
 // up from rest to the hover speed over the first half of spin_up_s and turn at it for the second
-// half, so that the flight starts in a developed hover flow rather than an impulsive start.
+// half, so that the flight starts in a developed hover flow rather than an impulsive start. The
+// lift of every revolution at the hover speed and the limit it approaches (resolved/settling.hpp)
+// go to stderr; with spin_up_settle_s the hold goes on until that limit is known to 1 % or for at
+// most that much longer, and the last line says which.
 
 #include "fluid/loads.hpp"
 #include "flight/scenario.hpp"
 #include "flight/vehicle.hpp"
+#include "resolved/load_split.hpp"
 #include "resolved/reference_scales.hpp"
 
 #include <memory>
@@ -28,6 +32,8 @@ namespace flight::resolved {
 struct ResolvedOptions {
   std::string mesh_dir;              // flight_mesh --output folder: <zone>.msh and zones.json
   double spin_up_s = 0.1;            // [s] hold and spin-up before release (0: none)
+  double spin_up_settle_s = 0.0;     // [s] > 0: the hold goes on, at most this much longer, until
+                                     //   the lift's limit is known (resolved/settling.hpp); 0: release as planned
   int inner_iterations = 3;          // [-] pseudo-time iterations per physical step (at most)
   double cfl = 1.0;                  // [-] pseudo-time CFL number (the 2-stage march diverged at 5)
   double residual_drop = 1e-2;       // [-] inner iterations stop when the residual fell by this
@@ -50,6 +56,8 @@ class ResolvedFlow {
   fluid::AeroLoads step(const fluid::BodyMotion& motion, std::span<const double> rotor_speed_rad_s, double dt_s);
   // Loads of the current flow (motion only rotates the forces into world axes).
   fluid::AeroLoads loads(const Eigen::Quaterniond& orientation) const;
+  // Each rotor's blades alone, its hub column left out (resolved/load_split.hpp).
+  std::vector<RotorThrustTorque> blade_loads() const;
 
   // The flow to a binary file and back, for checkpoints (resolved/flow_checkpoint.hpp);
   // restore refuses a file of another mesh.
