@@ -2,7 +2,8 @@
 # Rig mode (issue 4 item 7) on a tiny isolated-rotor mesh: the held rotor pushes along its axis,
 # its shaft torque resists the spin, K_T and K_A come out positive, and the coefficients obey
 # the similarity law: at the same number of revolutions from rest, C_T and C_Q hardly depend
-# on the speed (only through the tip Mach number, 0.39 against 0.47 here).
+# on the speed (only through the tip Mach number, 0.39 against 0.47 here); and the blades' loads
+# come apart from the hub column's (issue 10 item 6).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="${FLIGHT_BUILD_DIR:-$here/build}"
@@ -21,7 +22,17 @@ r = json.load(open(sys.argv[1]))
 def check(ok, what):
     if not ok: sys.exit("FAILED: " + what + ": " + json.dumps(r))
 a, b = (run["rotors"][0] for run in r["runs"])
-check(all(run["revolutions"] == 3 for run in r["runs"]), "three revolutions at each speed")
+check(all(run["revolutions"] == 3 and run["stop"] == "revolutions" for run in r["runs"]), "three revolutions at each speed")
+# Three revolution means are too few for the limit's fit (resolved/settling.hpp): no uncertainty,
+# the settled thrust is the last revolution's, and the run is not called settled.
+check(all(not run["settled"] and run["rotors"][0]["thrust"]["uncertainty"] is None for run in r["runs"]), "no fit yet")
+check(a["thrust_N"] == a["thrust"]["last_revolution"] == r["runs"][0]["revolution_mean_thrust_N"][-1], "last revolution")
+# Blades and hub apart: the hub is the difference, and an axisymmetric column under pressure
+# alone has next to no torque about its axis.
+for m in (a, b):
+    check(0 < m["blade_thrust"]["value"] and abs(m["hub_thrust_N"] - (m["thrust_N"] - m["blade_thrust"]["value"])) < 1e-9,
+          "blade thrust and the hub's difference")
+    check(abs(m["hub_shaft_torque_Nm"]) < 0.01 * m["shaft_torque_Nm"], "the hub column carries no shaft torque")
 check(a["thrust_N"] > 0 and b["thrust_N"] > a["thrust_N"], "thrust along the axis, growing with speed")
 check(a["shaft_torque_Nm"] > 0 and b["shaft_torque_Nm"] > a["shaft_torque_Nm"], "shaft torque resists the spin")
 check(r["K_T_N_s_per_rad"] > 0 and r["K_A_N_m_s_per_rad"] > 0, "K_T and K_A positive")

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -24,23 +25,50 @@ void write_json(const std::string& path, const nlohmann::json& document) {
   if (!out) throw std::runtime_error("cannot write " + path);
 }
 
-// Prints each run and returns them as JSON (the plant file's "runs", flight/rotor_plant.hpp).
+// A settled load as JSON: the limit, its uncertainty (null when there is no fit) and the last
+// revolution's mean.
+nlohmann::json settled_json(const flight::rig::SettledLoad& l) {
+  return {{"value", l.value}, {"uncertainty", std::isfinite(l.uncertainty) ? nlohmann::json(l.uncertainty) : nlohmann::json()},
+          {"last_revolution", l.last}, {"settled", l.settled}};
+}
+
+void print_load(const char* what, const char* unit, const flight::rig::SettledLoad& l) {
+  std::printf("    %s: %.2f +- %.2f %s (last revolution %.2f, %s)\n", what, l.value, l.uncertainty, unit, l.last,
+              l.settled ? "settled" : "NOT settled");
+}
+
+// Prints each run and returns them as JSON (the plant file's "runs", flight/rotor_plant.hpp):
+// thrust_N and shaft_torque_Nm are the settled limits; "thrust", "torque", "blade_thrust",
+// "blade_torque" each give the limit, its uncertainty and the last revolution's mean.
 nlohmann::json print_runs(const flight::rig::RigResult& r) {
   nlohmann::json runs = nlohmann::json::array();
   for (const auto& run : r.runs) {
     nlohmann::json rotors = nlohmann::json::array();
-    std::printf("%.1f rad/s: %s after %d revolutions (%.3f s, last change %.2f%%)\n", run.speed_rad_s,
-                run.periodic ? "periodic" : "NOT periodic", run.revolutions, run.simulated_s, 100.0 * run.last_change);
+    std::printf("%.1f rad/s: %s after %d revolutions (stop: %s; %.3f s with %.3f s of ramp, dt %.4f s, last change "
+                "%.2f%%)\n", run.speed_rad_s, run.settled ? "settled" : "NOT settled", run.revolutions, run.stop.c_str(),
+                run.simulated_s, run.ramp_s, run.time_step_s, 100.0 * run.last_change);
     for (std::size_t i = 0; i < run.rotors.size(); ++i) {
       const auto& m = run.rotors[i];
-      std::printf("  rotor %zu: thrust %.1f N, shaft torque %.2f N m, C_T %.5f, C_Q %.6f\n", i, m.thrust_N,
+      std::printf("  rotor %zu: thrust %.1f N, shaft torque %.2f N m, C_T %.5f, C_Q %.6f (limits)\n", i, m.thrust_N,
                   m.shaft_torque_Nm, m.thrust_coefficient, m.torque_coefficient);
+      print_load("thrust, blades and hub", "N", m.thrust);
+      print_load("torque, blades and hub", "N m", m.torque);
+      print_load("thrust, blades", "N", m.blade_thrust);
+      print_load("torque, blades", "N m", m.blade_torque);
+      std::printf("    hub (the difference): %.2f N, %.3f N m\n", m.thrust.value - m.blade_thrust.value,
+                  m.torque.value - m.blade_torque.value);
       rotors.push_back({{"thrust_N", m.thrust_N}, {"shaft_torque_Nm", m.shaft_torque_Nm},
-                        {"thrust_coefficient", m.thrust_coefficient}, {"torque_coefficient", m.torque_coefficient}});
+                        {"thrust_coefficient", m.thrust_coefficient}, {"torque_coefficient", m.torque_coefficient},
+                        {"thrust", settled_json(m.thrust)}, {"torque", settled_json(m.torque)},
+                        {"blade_thrust", settled_json(m.blade_thrust)}, {"blade_torque", settled_json(m.blade_torque)},
+                        {"hub_thrust_N", m.thrust.value - m.blade_thrust.value},
+                        {"hub_shaft_torque_Nm", m.torque.value - m.blade_torque.value}});
     }
-    runs.push_back({{"speed_rad_s", run.speed_rad_s}, {"periodic", run.periodic}, {"revolutions", run.revolutions},
-                    {"simulated_s", run.simulated_s}, {"last_change", run.last_change}, {"rotors", rotors},
-                    {"revolution_mean_thrust_N", run.revolution_mean_thrust_N}});
+    runs.push_back({{"speed_rad_s", run.speed_rad_s}, {"settled", run.settled}, {"stop", run.stop},
+                    {"revolutions", run.revolutions}, {"simulated_s", run.simulated_s}, {"ramp_s", run.ramp_s},
+                    {"time_step_s", run.time_step_s}, {"last_change", run.last_change}, {"rotors", rotors},
+                    {"revolution_mean_thrust_N", run.revolution_mean_thrust_N},
+                    {"revolution_mean_torque_Nm", run.revolution_mean_torque_Nm}});
   }
   return runs;
 }
@@ -60,10 +88,19 @@ int main(int argc, char** argv) {
   app.add_option("--mesh-dir", o.resolved.mesh_dir, "flight_mesh output folder for this vehicle")->required();
   app.add_option("--speed", o.speeds_rad_s, "rotor speed(s) [rad/s]; two or more give K_T and K_A")->capture_default_str();
   app.add_option("--free-stream", free_stream, "air speed past the held vehicle [m/s], body axes x y z")->expected(3);
-  app.add_option("--max-time", o.max_time_s, "physical time per speed if not periodic before [s]")->capture_default_str();
-  app.add_option("--revolutions", o.fixed_revolutions, "run exactly this many revolutions per speed (0: until periodic)")
+  app.add_option("--max-time", o.max_time_s, "physical time per speed after the ramp if not settled before [s]")
       ->capture_default_str();
-  app.add_option("--tolerance", o.periodic_tolerance, "periodic: a revolution's mean thrust changed by less than this")
+  app.add_option("--max-revolutions", o.max_revolutions, "revolutions per speed after the ramp if not settled before")
+      ->capture_default_str();
+  app.add_option("--revolutions", o.fixed_revolutions, "run exactly this many revolutions per speed (0: until settled)")
+      ->capture_default_str();
+  app.add_option("--tolerance", o.settling.tolerance,
+                 "settled: every rotor's thrust and torque limits known to this fraction (resolved/settling.hpp)")
+      ->capture_default_str();
+  app.add_option("--settling-window", o.settling.window, "revolution means in the limit's fit (>= 4)")
+      ->capture_default_str();
+  app.add_option("--dt", o.time_step_s, "physical time step [s] (0: the scenario's)")->capture_default_str();
+  app.add_option("--ramp", o.ramp_s, "spin-up: speed ramped linearly from rest over this [s] (0: impulsive start)")
       ->capture_default_str();
   app.add_option("--inner-iterations", o.resolved.inner_iterations, "pseudo-time iterations per step")->capture_default_str();
   app.add_option("--cfl", o.resolved.cfl, "pseudo-time CFL number")->capture_default_str();

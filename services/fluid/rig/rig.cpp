@@ -4,71 +4,138 @@
 #include "flight/scenario.hpp"
 #include "flight/vehicle.hpp"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <stdexcept>
 
 namespace flight::rig {
 namespace {
+
+// What the rig averages over each revolution, per rotor.
+enum Part : std::size_t { thrust, torque, blade_thrust, blade_torque, part_count };
+
+// Each rotor's loads summed over the steps of the revolution under way, and every finished
+// revolution's means.
+struct Revolutions {
+  explicit Revolutions(std::size_t rotors) : sum(rotors, std::array<double, part_count>{}), means(rotors) {}
+
+  void add(const fluid::AeroLoads& loads, const std::vector<resolved::RotorThrustTorque>& blades) {
+    for (std::size_t i = 0; i < sum.size(); ++i) {
+      sum[i][thrust] += loads.rotor_thrust_N[i];
+      sum[i][torque] += loads.rotor_shaft_torque_Nm[i];
+      sum[i][blade_thrust] += blades[i].thrust_N;
+      sum[i][blade_torque] += blades[i].shaft_torque_Nm;
+    }
+  }
+  void close(int steps) {
+    for (std::size_t i = 0; i < sum.size(); ++i)
+      for (std::size_t p = 0; p < part_count; ++p) {
+        means[i][p].push_back(sum[i][p] / steps);
+        sum[i][p] = 0.0;
+      }
+  }
+
+  std::vector<std::array<double, part_count>> sum;
+  std::vector<std::array<std::vector<double>, part_count>> means;  // [rotor][part][revolution]
+};
+
+SettledLoad settle(const std::vector<double>& means, const resolved::SettlingOptions& o) {
+  const resolved::Asymptote a = resolved::estimate_asymptote(means, o);
+  return {a.value, a.uncertainty, a.last, a.settled};
+}
+
+// Every rotor's settled loads from the revolutions so far; settled when all thrusts and
+// torques are (the blades' parts are reported, not judged).
+void summarise(RigRun& run, const Revolutions& r, const RigOptions& o) {
+  run.rotors.assign(r.means.size(), {});
+  run.settled = run.revolutions >= o.min_revolutions;
+  for (std::size_t i = 0; i < r.means.size(); ++i) {
+    RotorMeans& m = run.rotors[i];
+    m.thrust = settle(r.means[i][thrust], o.settling);
+    m.torque = settle(r.means[i][torque], o.settling);
+    m.blade_thrust = settle(r.means[i][blade_thrust], o.settling);
+    m.blade_torque = settle(r.means[i][blade_torque], o.settling);
+    m.thrust_N = m.thrust.value;
+    m.shaft_torque_Nm = m.torque.value;
+    run.settled = run.settled && m.thrust.settled && m.torque.settled;
+  }
+  run.revolution_mean_thrust_N = r.means[0][thrust];
+  run.revolution_mean_torque_Nm = r.means[0][torque];
+  const std::vector<double>& t = run.revolution_mean_thrust_N;
+  if (t.size() >= 2) run.last_change = std::abs(t.back() - t[t.size() - 2]) / std::max(std::abs(t.back()), 1e-9);
+}
+
+// The linear ramp from rest to the speed over ramp_steps (none: an impulsive start).
+void ramp_up(resolved::ResolvedFlow& flow, const fluid::BodyMotion& held, std::size_t rotors, double speed,
+             long ramp_steps, double dt) {
+  for (long n = 1; n <= ramp_steps; ++n) {
+    const std::vector<double> speeds(rotors, speed * static_cast<double>(n) / static_cast<double>(ramp_steps));
+    const fluid::AeroLoads loads = flow.step(held, speeds, dt);
+    if (n == ramp_steps)
+      std::fprintf(stderr, "rig: %.1f rad/s ramp of %ld steps (%.3f s) done: thrust %.1f N\n", speed, ramp_steps,
+                   static_cast<double>(ramp_steps) * dt, loads.rotor_thrust_N[0]);
+  }
+}
+
+void log_revolution(const RigRun& run, long n, long max_steps, double wall_s) {
+  const RotorMeans& m = run.rotors[0];
+  std::fprintf(stderr, "rig: %.1f rad/s revolution %d (t = %.3f s): thrust %.1f N (limit %.1f +- %.1f), torque %.1f N m "
+               "(limit %.1f +- %.1f), blades %.1f N %.1f N m, change %.2f%%, %.1f s wall, ~%.0f s left at most\n",
+               run.speed_rad_s, run.revolutions, run.ramp_s + static_cast<double>(n) * run.time_step_s, m.thrust.last,
+               m.thrust.value, m.thrust.uncertainty, m.torque.last, m.torque.value, m.torque.uncertainty,
+               m.blade_thrust.last, m.blade_torque.last, 100.0 * run.last_change, wall_s,
+               wall_s * static_cast<double>(max_steps - n) / static_cast<double>(n));
+}
 
 RigRun run_at(const Vehicle& vehicle, const Scenario& scenario, const RigOptions& o, double speed) {
   resolved::ResolvedFlow flow(vehicle, scenario, o.resolved);
   const std::size_t rotors = vehicle.rotors.size();
   const std::vector<double> speeds(rotors, speed);
-  const double dt = scenario.time_step_s;
+  RigRun run;
+  run.speed_rad_s = speed;
+  run.time_step_s = o.time_step_s > 0.0 ? o.time_step_s : scenario.time_step_s;
+  const double dt = run.time_step_s;
   const int steps_per_revolution = std::max(1, static_cast<int>(std::lround(2.0 * std::numbers::pi / speed / dt)));
+  const long time_cap_steps = std::lround(o.max_time_s / dt);
+  const long revolution_cap_steps = static_cast<long>(o.max_revolutions) * steps_per_revolution;
   const long max_steps = o.fixed_revolutions > 0 ? static_cast<long>(o.fixed_revolutions) * steps_per_revolution
-                                                : std::lround(o.max_time_s / dt);
+                                                : std::min(time_cap_steps, revolution_cap_steps);
   // Held: at rest in the air, or moving against the free stream (the same flow, seen from the vehicle).
   fluid::BodyMotion held;
   held.velocity_world = -o.free_stream_m_s;
+  const long ramp_steps = std::lround(o.ramp_s / dt);
+  run.ramp_s = static_cast<double>(ramp_steps) * dt;
+  ramp_up(flow, held, rotors, speed, ramp_steps, dt);
 
-  RigRun run;
-  run.speed_rad_s = speed;
-  int calm_revolutions = 0;
-  std::vector<double> thrust_sum(rotors, 0.0), torque_sum(rotors, 0.0);
+  Revolutions revolutions(rotors);
   const auto start = std::chrono::steady_clock::now();
   for (long n = 1; n <= max_steps; ++n) {
     const fluid::AeroLoads loads = flow.step(held, speeds, dt);
     if (o.log_steps)
       std::fprintf(stderr, "step %ld: %d iterations, residual %.3e -> %.3e, thrust %.1f\n", n, flow.last_inner_iterations(),
                    flow.last_residual_initial(), flow.last_residual_final(), loads.rotor_thrust_N[0]);
-    for (std::size_t i = 0; i < rotors; ++i) {
-      thrust_sum[i] += loads.rotor_thrust_N[i];
-      torque_sum[i] += loads.rotor_shaft_torque_Nm[i];
-    }
+    revolutions.add(loads, flow.blade_loads());
     if (n % steps_per_revolution != 0) continue;
+    revolutions.close(steps_per_revolution);
     ++run.revolutions;
-    run.rotors.assign(rotors, {});
-    for (std::size_t i = 0; i < rotors; ++i) {
-      run.rotors[i].thrust_N = thrust_sum[i] / steps_per_revolution;
-      run.rotors[i].shaft_torque_Nm = torque_sum[i] / steps_per_revolution;
-      thrust_sum[i] = torque_sum[i] = 0.0;
-    }
-    const double mean = run.rotors[0].thrust_N;
-    if (!run.revolution_mean_thrust_N.empty())
-      run.last_change = std::abs(mean - run.revolution_mean_thrust_N.back()) / std::max(std::abs(mean), 1e-9);
-    run.revolution_mean_thrust_N.push_back(mean);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::fprintf(stderr, "rig: %.1f rad/s revolution %d (t = %.3f s): thrust %.1f N, torque %.1f N m, change %.2f%%, "
-                 "%.1f s wall, ~%.0f s left at most\n", speed, run.revolutions, n * dt, mean, run.rotors[0].shaft_torque_Nm,
-                 100.0 * run.last_change, wall, wall * static_cast<double>(max_steps - n) / static_cast<double>(n));
-    run.simulated_s = static_cast<double>(n) * dt;
-    // Periodic once the mean thrust has changed by less than the tolerance for three revolutions
-    // in a row: a single quiet revolution is no proof (the wake of a started rotor has
-    // plateaus, and one stopped a medium-mesh run at revolution 6 of about 25).
-    calm_revolutions = run.revolutions > 1 && run.last_change < o.periodic_tolerance ? calm_revolutions + 1 : 0;
-    run.periodic = run.revolutions >= o.min_revolutions && calm_revolutions >= 3;
+    summarise(run, revolutions, o);
+    run.simulated_s = run.ramp_s + static_cast<double>(n) * dt;
+    log_revolution(run, n, max_steps, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     if (o.fixed_revolutions > 0) {
-      if (run.revolutions == o.fixed_revolutions) break;
-      continue;
+      if (run.revolutions == o.fixed_revolutions) run.stop = "revolutions";
+    } else if (run.settled) {
+      run.stop = "settled";
     }
-    if (run.periodic) break;
+    if (!run.stop.empty()) break;
   }
   if (run.rotors.empty())
-    throw ConfigError("--max-time " + std::to_string(o.max_time_s) + " s is shorter than one revolution at " +
-                      std::to_string(speed) + " rad/s");
+    throw ConfigError("--max-time " + std::to_string(o.max_time_s) + " s and --max-revolutions " +
+                      std::to_string(o.max_revolutions) + " leave less than one revolution at " + std::to_string(speed) +
+                      " rad/s");
+  if (run.stop.empty()) run.stop = revolution_cap_steps <= time_cap_steps ? "revolution cap" : "time cap";
   const double n_rev_s = speed / (2.0 * std::numbers::pi);
   for (std::size_t i = 0; i < rotors; ++i) {
     const double diameter = 2.0 * vehicle.propeller_of(vehicle.rotors[i]).radius_m;
@@ -85,6 +152,16 @@ RigResult run_rig(const RigOptions& o) {
   const Vehicle vehicle = load_vehicle(o.vehicle_path, RotorCountRule::one_to_eight);
   const Scenario scenario = load_scenario(o.scenario_path);
   if (o.speeds_rad_s.empty()) throw ConfigError("--speed: at least one rotor speed");
+  if (o.time_step_s < 0.0) throw ConfigError("--dt: expected a time step > 0 s (0: the scenario's), found " +
+                                             std::to_string(o.time_step_s));
+  if (o.ramp_s < 0.0) throw ConfigError("--ramp: expected >= 0 s, found " + std::to_string(o.ramp_s));
+  if (o.max_revolutions < 1)
+    throw ConfigError("--max-revolutions: expected at least 1, found " + std::to_string(o.max_revolutions));
+  try {
+    resolved::estimate_asymptote({}, o.settling);  // refuses bad settling options before any step
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(std::string("--tolerance / --settling-window: ") + e.what());
+  }
   RigResult result;
   for (double speed : o.speeds_rad_s) {
     if (!(speed > 0.0)) throw ConfigError("--speed: expected rotor speeds > 0 rad/s, found " + std::to_string(speed));

@@ -26,7 +26,9 @@ struct RotorPlant {
 // A rotor model's plant of a vehicle in air of a density, carrying a weight [N].
 using RotorPlantModel = std::function<RotorPlant(const Vehicle& vehicle, double air_density_kg_m3, double weight_N)>;
 
-// Reads K_T_N_s_per_rad, K_A_N_m_s_per_rad and runs[].{speed_rad_s, rotors[].thrust_N}; the
+// Reads K_T_N_s_per_rad, K_A_N_m_s_per_rad and runs[].{speed_rad_s, rotors[].thrust_N}: the
+// rig's settled thrust, the limit its revolution means approach (resolved/settling.hpp; K_T and
+// K_A from those limits; files written before issue 10 item 5: the last revolution's mean); the
 // hover speed is the line of slope K_T through the runs' mean (speed, mean rotor thrust)
 // evaluated at weight_N / rotor_count. Other keys of the rig's output are left alone. Throws
 // ConfigError naming the file and key for a missing or out-of-range value, and when the hover
