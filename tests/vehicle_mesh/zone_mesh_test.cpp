@@ -4,10 +4,14 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
 #include <set>
+#include <vector>
+
+#include <Eigen/Geometry>
 
 #include "cfd/mesh.hpp"
 #include "geometry/vehicle_geometry.hpp"
@@ -19,6 +23,7 @@ constexpr double pi = std::numbers::pi;
 
 const char* const isolated_rotor_path = FLIGHT_SOURCE_DIR "/vehicles/isolated_rotor.json";
 const char* const sd03_path = FLIGHT_SOURCE_DIR "/vehicles/sd03.json";
+const char* const caradonna_tung_path = FLIGHT_SOURCE_DIR "/vehicles/caradonna_tung.json";
 
 flight::Vehicle any_rotor_count(const char* path) {
   return flight::load_vehicle(path, flight::RotorCountRule::one_to_eight);
@@ -282,6 +287,55 @@ TEST(RotorZones, CoaxialPairsEndAtTheirCommonPlaneAndOthersAtHalfTheZoneHeight) 
     EXPECT_DOUBLE_EQ(upper.upper_m, 0.15);
     EXPECT_DOUBLE_EQ(lower.lower_m, -0.15);
   }
+}
+
+// The Caradonna-Tung rotor (NASA TM-81232): two untwisted NACA 0012 blades, R 1.143 m, chord
+// 0.1905 m, collective 8 degrees. Read back from its meshed blades' tip section (blade 0 spans
+// +x, geometry/vehicle_geometry.cpp blade_frame): every tip node lies at x = R, its two
+// farthest nodes are the leading and trailing edges (the chord and its pitch against the
+// rotor plane), and the section is 12 % thick, symmetric about the chord.
+TEST(CaradonnaTungRotor, VehicleFileGivesTheExperimentsBlades) {
+  const flight::Vehicle vehicle = any_rotor_count(caradonna_tung_path);
+  ASSERT_EQ(vehicle.rotors.size(), 1u);
+  const flight::Propeller& prop = vehicle.propeller_of(vehicle.rotors[0]);
+  EXPECT_EQ(prop.blade_count, 2);
+  EXPECT_EQ(prop.section, "0012");
+  EXPECT_DOUBLE_EQ(prop.radius_m, 1.143);
+  EXPECT_DOUBLE_EQ(vehicle.reference_length_m, 2 * 1.143);
+  const cfd::Mesh mesh = coarse_zone_mesh(vehicle, "rotor_0");
+  const cfd::Patch* blades = find_patch(mesh, "blades_0");
+  ASSERT_NE(blades, nullptr);
+  std::set<cfd::Index> nodes;
+  for (cfd::Index f = blades->first_face; f < blades->first_face + blades->face_count; ++f)
+    for (cfd::Index k = mesh.face_node_offset[f]; k < mesh.face_node_offset[f + 1]; ++k)
+      nodes.insert(mesh.face_node[k]);
+  double tip_x = 0.0;
+  for (const cfd::Index n : nodes) tip_x = std::max(tip_x, mesh.node_position[n].x());
+  EXPECT_NEAR(tip_x, 1.143, 1e-9);
+  std::vector<Eigen::Vector3d> tip;
+  for (const cfd::Index n : nodes)
+    if (mesh.node_position[n].x() > 1.143 - 1e-9) tip.push_back(mesh.node_position[n]);
+  ASSERT_GE(tip.size(), 20u);
+  Eigen::Vector3d a = tip[0], b = tip[0];
+  for (const Eigen::Vector3d& p : tip)
+    for (const Eigen::Vector3d& q : tip)
+      if ((p - q).norm() > (a - b).norm()) a = p, b = q;
+  const Eigen::Vector3d chord = a - b;
+  EXPECT_NEAR(chord.norm(), 0.1905, 1e-9);
+  EXPECT_NEAR(std::asin(std::abs(chord.y()) / chord.norm()) * 180.0 / pi, 8.0, 1e-6);
+  // Leading edge towards the motion (spin +1 about +y moves +x towards -z) and nose up.
+  const Eigen::Vector3d leading = a.z() < b.z() ? a : b, trailing = a.z() < b.z() ? b : a;
+  EXPECT_GT(leading.y(), trailing.y());
+  const Eigen::Vector3d along = (leading - trailing).normalized();
+  const Eigen::Vector3d normal = Eigen::Vector3d::UnitX().cross(along);  // in the tip plane
+  double above = 0.0, below = 0.0;
+  for (const Eigen::Vector3d& p : tip) {
+    const double h = (p - trailing).dot(normal);
+    above = std::max(above, h), below = std::min(below, h);
+  }
+  // 12 points per side (coarse preset) miss the exact 30 % chord crest by a little.
+  EXPECT_NEAR((above - below) / 0.1905, 0.12, 0.004);
+  EXPECT_NEAR(above, -below, 1e-9);
 }
 
 }  // namespace
