@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -85,6 +86,8 @@ TEST(Settling, ThePlantFilesRunAt190RadPerSecondWasNotSettled) {
                               428.35,  414.65,  403.15,  393.63,  386.73,  380.81, 376.50, 373.59};
   ASSERT_TRUE(old_rule_settled(y));
   const Asymptote s = estimate_asymptote(y);
+  std::printf("the plant file's 190 rad/s run after %d revolutions: last %.1f N, limit %.1f +- %.1f N, r %.3f\n",
+              s.means, s.last, s.value, s.uncertainty, s.ratio);
   EXPECT_FALSE(s.settled);
   EXPECT_LT(s.value, y.back());  // still falling: the limit lies below the last mean
   EXPECT_GT(s.uncertainty, 0.01 * s.value);
