@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""Two flights' summary.json side by side (flight.sh prints it after a resolved flight).
+"""The summary table of one or more flights' summary.json, side by side (flight.sh prints it at
+its end: the flight alone, or a resolved flight beside the same scenario flown with bemt).
 
-    deploy/compare_flights.py RESOLVED/summary.json BEMT/summary.json
+    deploy/compare_flights.py SUMMARY.json [MORE/summary.json ...]
 """
 import json
 import sys
@@ -24,7 +25,7 @@ ROWS = [  # key, label, format
 
 
 def main(argv):
-    if len(argv) != 3:
+    if len(argv) < 2:
         print(__doc__.strip(), file=sys.stderr)
         return 2
     flights = []
@@ -36,13 +37,13 @@ def main(argv):
             print(f"compare_flights: {path}: {e}", file=sys.stderr)
             return 2
     names = [f.get("fidelity", "?") for f in flights]
-    print(f"{'':40s} {names[0]:>12s} {names[1]:>12s}")
+    print(f"{'':40s}" + "".join(f" {name:>12s}" for name in names))
     for key, label, form in ROWS:
         cells = []
         for f in flights:
             value = f.get(key)
             cells.append("-" if not isinstance(value, (int, float)) or value == -1 else form.format(value))
-        print(f"{label:40s} {cells[0]:>12s} {cells[1]:>12s}")
+        print(f"{label:40s}" + "".join(f" {cell:>12s}" for cell in cells))
     return 0
 
 

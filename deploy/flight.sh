@@ -64,6 +64,15 @@
 # Before it starts anyone, flight.sh has the services read every file and flag (--check): a bad
 # scenario, vehicle, autopilot file or flag is refused at once, naming the file and key.
 #
+# Progress (stderr; flight/progress.hpp in services/common): a line for each phase (set-up,
+# meshing, the services' start, the report, the comparison), then the progress of the long
+# ones with the time left: flight_mesh per zone, the fluid's spin-up per step with its lift,
+# the monitor per flight step. On a terminal each is one line rewritten in place; when stderr
+# is not a terminal (a log file), plain lines, one per 10 % of the work or 30 s. --quiet shows
+# none of it. At the end (stdout): the summary table of summary.json (both fidelities after a
+# resolved flight), the wall time from launch, and the paths of the report, its figures and
+# the recording.
+#
 # Stopping: Ctrl-C (SIGINT to the terminal's process group) or SIGTERM to flight.sh ends the
 # flight at its next step: every service flies that step to its end, so history.csv,
 # summary.json and flight.mcap are complete up to it, and flight.sh exits with 130 (SIGINT) or
@@ -189,7 +198,11 @@ if [[ $external == 1 && ( $resume == 1 || $supervise == 1 ) ]]; then
   echo "flight.sh: --resume and --supervise need the built-in autopilot (an external one keeps no checkpoints)" >&2
   exit 2
 fi
-if [[ $setup == 1 ]]; then "$here/deploy/setup.sh" --quiet; fi
+say() { [[ $quiet == 1 ]] || echo "flight.sh: $*" >&2; }  # a phase of the launch, on stderr
+if [[ $setup == 1 ]]; then
+  say "setting up: the missing Debian packages and the build (deploy/setup.sh)"
+  "$here/deploy/setup.sh" --quiet
+fi
 
 # What every service is given (the domain comes later).
 config_flags=(--scenario "$scenario" --fidelity "$fidelity")
@@ -228,8 +241,15 @@ if [[ "$fidelity" == resolved ]]; then
   mesh_dir="${mesh_dir:-$here/meshes/sd03-$mesh_preset}"
   if [[ ! -f "$mesh_dir/zones.json" ]]; then  # the zone manifest, written last by flight_mesh
     echo "flight.sh: making the $mesh_preset meshes in $mesh_dir (flight_mesh, once)" >&2
-    "$build/services/fluid/mesh_tool/flight_mesh" --vehicle "$here/vehicles/sd03.json" --preset "$mesh_preset" --output "$mesh_dir" > "$out/mesh.log" 2>&1 \
-      || { echo "flight.sh: flight_mesh failed, see $out/mesh.log" >&2; exit 2; }
+    # Its table goes to mesh.log; its progress per zone and its errors to the terminal (stderr).
+    mesh_flags=(--vehicle "$here/vehicles/sd03.json" --preset "$mesh_preset" --output "$mesh_dir")
+    if [[ $quiet == 1 ]]; then
+      "$build/services/fluid/mesh_tool/flight_mesh" "${mesh_flags[@]}" --no-progress > "$out/mesh.log" 2>&1 \
+        || { echo "flight.sh: flight_mesh failed, see $out/mesh.log" >&2; exit 2; }
+    else
+      "$build/services/fluid/mesh_tool/flight_mesh" "${mesh_flags[@]}" > "$out/mesh.log" \
+        || { echo "flight.sh: flight_mesh failed (above; its table in $out/mesh.log)" >&2; exit 2; }
+    fi
   fi
   fluid_flags+=(--mesh-dir "$mesh_dir")
   if (( snapshot_every > 0 )); then fluid_flags+=(--snapshot-dir "$out/snapshots" --snapshot-every "$snapshot_every"); fi
@@ -311,14 +331,19 @@ log_to() {  # role: stdin to OUT/<role>.log, its last 40 lines to $tails/<role> 
   tee "$out/$1.log" 2>/dev/null | tail -n 40 > "$tails/$1.partial"
   mv "$tails/$1.partial" "$tails/$1"
 }
+# fd 3 of a service is flight.sh's own stderr (the terminal): where the fluid shows its spin-up
+# (--progress-fd 3), since its stderr is its log.
 start() {  # role binary [args...]
   local role="$1" binary="$2"; shift 2
   local v="${vendor[$role]:-$vendor_all}"
   run_as "$role" "$build/$binary" --dds "$v" "${common[@]}" "${checkpoint_flags[@]}" "${attempt_flags[@]}" "$@" \
-    2> >(log_to "$role") &
+    3>&2 2> >(log_to "$role") &
   pid[$role]=$!
 }
 [[ $quiet == 1 ]] && progress=(--no-progress) || progress=()
+# The spin-up runs before the fluid joins the flight, so no topic carries it: the fluid shows
+# it on flight.sh's terminal itself (fd 3, above); the monitor's line follows once the flight flies.
+[[ $quiet == 1 || "$fidelity" != resolved ]] || fluid_flags+=(--progress-fd 3)
 # [s] for a service to end after a stop or a failure: the services' own limit (two steps and
 # 5 s, service/service.hpp stop_grace) and 10 s more; then flight.sh kills it.
 grace=$(awk -v s="${step_timeout:-10}" 'BEGIN { printf "%d", 2 * s + 15 }')
@@ -423,6 +448,12 @@ if [[ $resume == 1 ]]; then
   echo "flight.sh: resuming the flight in $out from step $k" >&2
   attempt_flags=(--resume-step "$k")
 fi
+if [[ "$fidelity" == resolved && $resume == 0 ]]; then
+  say "starting the services on DDS domain $domain; the fluid reads the meshes of $mesh_dir, then holds the" \
+      "vehicle while the rotors spin up (${spin_up:-1.0} s of flight time), then the flight begins"
+else
+  say "starting the services on DDS domain $domain ($fidelity fluid)"
+fi
 restarts=0
 for ((;;)); do
   fly_once
@@ -467,22 +498,42 @@ if [[ -n "$stop_signal" || ${#stopped[@]} -gt 0 ]]; then
   fi
   exit "$code"
 fi
-[[ $quiet == 1 ]] || cat "$out/summary.txt"
-echo "flight.sh: wrote $out/history.csv, $out/summary.json and $out/flight.mcap"
+[[ $quiet == 0 ]] || echo "flight.sh: wrote $out/history.csv, $out/summary.json and $out/flight.mcap"
 # The flight report (the paper's figures and numbers) from the recording, into report/.
 if [[ -f "$out/flight.mcap" ]]; then
   rm -rf "$out/report"
-  "$build/services/recorder/flight_report" "$out/flight.mcap" --out "$out/report" --scenario "$scenario" \
+  say "making the flight report from the recording (flight_report) into $out/report"
+  # Its one line of numbers (stdout) is in report/summary.md too; --quiet leaves it out.
+  report_out=1
+  [[ $quiet == 0 ]] || exec {report_out}>/dev/null
+  "$build/services/recorder/flight_report" "$out/flight.mcap" --out "$out/report" --scenario "$scenario" >&"$report_out" \
     || { echo "flight.sh: the flight report failed (see above); the flight itself is in $out" >&2; exit 1; }
 fi
 # The same scenario with the bemt fidelity, and the two side by side (README "Resolved CFD").
+summaries=("$out/summary.json")
 if (( compare )); then
+  say "flying the same scenario with the bemt fluid for the comparison, into $out/bemt (seconds)"
   bemt_flags=(--no-setup --quiet --fidelity bemt --scenario "$scenario" --out "$out/bemt" --dds "$vendor_all"
               --checkpoint-every 0)
   [[ -n "$end_time" ]] && bemt_flags+=(--end-time "$end_time")
   if "$0" "${bemt_flags[@]}" > "$out/bemt.log" 2>&1; then
-    "$here/deploy/compare_flights.py" "$out/summary.json" "$out/bemt/summary.json" | tee "$out/comparison.txt"
+    "$here/deploy/compare_flights.py" "$out/summary.json" "$out/bemt/summary.json" > "$out/comparison.txt"
+    summaries+=("$out/bemt/summary.json")
   else
     echo "flight.sh: the bemt flight for the comparison failed, see $out/bemt.log" >&2
   fi
+fi
+# The end (stdout): the summary table, the wall time from launch, and where everything is.
+if [[ $quiet == 0 ]]; then
+  echo
+  "$here/deploy/compare_flights.py" "${summaries[@]}" || true
+  echo "wall time from launch: $((SECONDS / 60)) min $((SECONDS % 60)) s (set-up, meshes, spin-up, flight, report)"
+  echo
+  [[ -f "$out/report/summary.md" ]] && echo "report      $out/report/summary.md"
+  for figure in "$out"/report/*.png; do [[ -f "$figure" ]] && echo "figure      $figure"; done
+  echo "recording   $out/flight.mcap"
+  echo "history     $out/history.csv"
+  echo "summary     $out/summary.json"
+  (( ${#summaries[@]} == 1 )) || echo "comparison  $out/comparison.txt"
+  echo "logs        $out/*.log"
 fi

@@ -7,7 +7,8 @@ foreach(case turn_bemt_radius_matches_theory same_flight_twice_gives_identical_h
              ctrl_c_stops_every_role_with_130_and_keeps_the_flight
              sigterm_to_supervised_flight_sh_stops_it_with_143_and_no_restart
              sigint_to_dynamics_alone_ends_the_flight_cleanly_with_130
-             full_disk_stops_the_flight_naming_the_file concurrent_flights_never_cross)
+             full_disk_stops_the_flight_naming_the_file concurrent_flights_never_cross
+             plain_output_shows_the_phases_and_ends_with_the_summary_and_its_paths)
   add_test(NAME Flight.${case} COMMAND bash ${flight_test} ${case})
   set_tests_properties(Flight.${case} PROPERTIES
     ENVIRONMENT "FLIGHT_BUILD_DIR=${PROJECT_BINARY_DIR}" TIMEOUT 300)

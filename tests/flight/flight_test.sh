@@ -243,6 +243,44 @@ PY
     grep -q "every DDS domain in 130-131 is held" "$work/third.err" || fail "no clear refusal: $(cat "$work/third.err")"
     echo "flights on domains $a and $b, each identical to its solo run"
     ;;
+  plain_output_shows_the_phases_and_ends_with_the_summary_and_its_paths)
+    # flight.sh with its output in files, as in a log (issue 14 items 5 and 6): the phases and
+    # the flight's progress as plain lines (no carriage return, no terminal control), at most
+    # one per 10 % of the steps or 30 s, ending with the whole; then the summary table of
+    # summary.json and the paths of the report, the figures and the recording, which exist.
+    "$here/deploy/flight.sh" --no-setup --fidelity bemt --domain 135 --end-time 3 --out "$work/said" \
+      > "$work/said.out" 2> "$work/said.err" || fail "the flight failed: $(cat "$work/said.err")"
+    cat "$work/said.err" "$work/said.out"
+    ! grep -q $'[\r\033]' "$work/said.err" "$work/said.out" || fail "terminal control characters in a log"
+    grep -q "^flight.sh: starting the services on DDS domain 135" "$work/said.err" || fail "no line for the services' start"
+    grep -q "^flight.sh: making the flight report" "$work/said.err" || fail "no line for the report"
+    flight_lines=$(grep -c '^\[flight\] step [0-9]* of 3000 ' "$work/said.err" || true)
+    ((flight_lines >= 2 && flight_lines <= 12 + 2)) || fail "$flight_lines progress lines of the flight, expected one per 10 % (and the first)"
+    duration='[0-9]+ (s|min [0-9]{2} s|h [0-9]{2} min)'
+    grep -qE "^\[flight\] step [0-9]+ of 3000 +[0-9]+ %  elapsed $duration  left ~$duration  \|  t = " "$work/said.err" \
+      || fail "no progress line with the time left"
+    [[ "$(grep '^\[flight\]' "$work/said.err" | tail -n 1)" =~ ^"[flight] step 3000 of 3000  100 %  took " ]] \
+      || fail "the flight's progress does not end with the whole flight"
+    grep -qE '^ +bemt$' "$work/said.out" || fail "no summary table headed by the fidelity"
+    steps=$(json "$work/said/summary.json" steps)
+    grep -qE "^time to the target speed \[s\] +(-|[0-9.]+)$" "$work/said.out" || fail "no time to 60 km/h in the table"
+    grep -qE "^lowest altitude \[m\] +[0-9.]+$" "$work/said.out" || fail "no altitude in the table"
+    grep -qE "^wall time from launch: [0-9]+ min [0-9]+ s" "$work/said.out" || fail "no wall time from launch"
+    for what in report figure recording history summary; do
+      grep -q "^$what " "$work/said.out" || fail "no $what path at the end"
+    done
+    while read -r what path; do
+      [[ -s "$path" ]] || fail "the $what at the end, $path, is not there"
+    done < <(grep -E '^(report|figure|recording|history|summary) ' "$work/said.out")
+    grep -q "^recording   $work/said/flight.mcap$" "$work/said.out" || fail "the recording's path is not the flight's"
+    echo "$flight_lines progress lines for $steps steps; every path at the end exists"
+    # --quiet: no progress, no phases, no table: only the one line that says what was written.
+    "$here/deploy/flight.sh" --no-setup --quiet --fidelity bemt --domain 135 --end-time 0.5 --out "$work/quiet" \
+      > "$work/quiet.out" 2> "$work/quiet.err" || fail "the quiet flight failed: $(cat "$work/quiet.err")"
+    [[ ! -s "$work/quiet.err" ]] || fail "--quiet wrote on stderr: $(cat "$work/quiet.err")"
+    [[ "$(cat "$work/quiet.out")" == "flight.sh: wrote $work/quiet/history.csv, $work/quiet/summary.json and $work/quiet/flight.mcap" ]] \
+      || fail "--quiet wrote more than where the flight is: $(cat "$work/quiet.out")"
+    ;;
   *) fail "unknown case $1" ;;
 esac
 echo "PASSED: $1"

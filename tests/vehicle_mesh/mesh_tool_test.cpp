@@ -106,6 +106,13 @@ TEST(MeshTool, IsolatedRotorGivesOneMeshPerZoneWithTheReportedCellCountsAndTheir
     EXPECT_EQ(mesh.cell_count(), cells.at(zone)) << zone;
     EXPECT_NE(run.output.find(zone), std::string::npos) << run.output;
   }
+  // Its progress (not a terminal here: plain lines) counts the zones as they are done and ends
+  // with the whole.
+  EXPECT_NE(run.output.find("[mesh] zone 1 of 2   50 %  elapsed"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("[mesh] zone 2 of 2  100 %  took"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("2 zones, " + std::to_string(cells.at("fuselage_zone") + cells.at("rotor_0")) + " cells"),
+            std::string::npos)
+      << run.output;
   // The manifest says what every patch of the files is and where the rotor zone lies.
   const cfd::ZoneManifest manifest = cfd::read_zone_manifest((dir / cfd::zone_manifest_file).string());
   EXPECT_EQ(manifest.zones, cfd::zone_names(vehicle));

@@ -91,6 +91,10 @@ void add_resolved_flags(CLI::App& app, resolved::ResolvedOptions& r) {
   app.add_option("--snapshot-every", r.snapshot_every, "resolved: a snapshot every this many steps (0 = none)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
   app.add_option("--threads", r.threads, "resolved: OpenMP threads (0 = default)")->check(CLI::NonNegativeNumber);
+  app.add_option("--progress-fd", r.progress_fd,
+                 "resolved: show the spin-up's progress on this open file descriptor too (flight.sh: 3, its "
+                 "terminal); it is in the log (stderr) anyway")
+      ->check(CLI::NonNegativeNumber);
 }
 
 void check_rotor_speeds(const Vehicle& vehicle, const msg::RotorCommand& command) {

@@ -12,16 +12,19 @@
 // The vehicle file is read through flight::load_vehicle (1..8 rotors), which refuses bad files
 // naming the file, the key and what was expected; the exit status is then 2.
 
+#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -29,6 +32,7 @@
 #include "geometry/vehicle_geometry.hpp"
 #include "geometry/zone_manifest.hpp"
 #include "flight/json_config.hpp"
+#include "flight/progress.hpp"
 #include "flight/vehicle.hpp"
 
 namespace {
@@ -41,6 +45,7 @@ struct Options {
   int jobs = 2;
   bool mass_properties = true;
   bool check = false;
+  bool progress = true;  // progress per zone on stderr (flight/progress.hpp)
   // Overrides of the preset's sizes [m] (0: keep the preset's), for mesh studies.
   cfd::MeshSizes size_overrides{0, 0, 0, 0, 0};
 };
@@ -128,13 +133,36 @@ cfd::ZoneMeshReport parse_report(const std::string& zone, const std::string& msh
   return r;
 }
 
+// The zone's line of the table on stdout, as soon as it is meshed.
+void print_zone(const cfd::ZoneMeshReport& r) {
+  std::cout << std::left << std::setw(16) << r.zone << std::right << std::setw(10) << r.tetrahedra
+            << std::setw(12) << r.boundary_triangles << std::fixed << std::setprecision(2)
+            << std::setw(10) << r.geometry_seconds << std::setw(10) << r.mesh_seconds << '\n'
+            << std::flush;
+}
+
+// Waits up to a second for one of the children to end; returns its index, or nothing when the
+// second passed first (the caller's progress then shows the time moving).
+std::optional<std::size_t> next_finished(const std::vector<Child>& running) {
+  std::vector<pollfd> fds;
+  for (const Child& c : running) fds.push_back({c.read_fd, POLLIN, 0});
+  if (::poll(fds.data(), fds.size(), 1000) <= 0) return std::nullopt;
+  for (std::size_t i = 0; i < fds.size(); ++i)
+    if (fds[i].revents != 0) return i;
+  return std::nullopt;
+}
+
+// Meshes the zones, --jobs at a time, taking each child's report as it ends (a small rotor
+// zone need not wait for the fuselage zone started before it). The reports come back in the
+// zones' order, whatever order they finished in.
 std::vector<cfd::ZoneMeshReport> mesh_all(const flight::Vehicle& vehicle,
                                           const cfd::MeshPreset& preset,
                                           const std::vector<std::string>& zones,
-                                          const std::string& dir, int jobs) {
+                                          const std::string& dir, int jobs, flight::Progress& progress) {
   std::vector<cfd::ZoneMeshReport> reports;
   std::vector<Child> running;
   std::size_t next = 0;
+  long long cells = 0;
   std::string first_error;
   while (next < zones.size() || !running.empty()) {
     while (next < zones.size() && static_cast<int>(running.size()) < jobs) {
@@ -142,23 +170,33 @@ std::vector<cfd::ZoneMeshReport> mesh_all(const flight::Vehicle& vehicle,
           start_child(vehicle, preset, zones[next], dir + "/" + zones[next] + ".msh"));
       ++next;
     }
-    const Child child = running.front();
-    running.erase(running.begin());
+    const auto finished = next_finished(running);
+    if (!finished) {
+      progress.tick();
+      continue;
+    }
+    const Child child = running[*finished];
+    running.erase(running.begin() + static_cast<std::ptrdiff_t>(*finished));
     try {
       reports.push_back(
           parse_report(child.zone, dir + "/" + child.zone + ".msh", finish_child(child)));
-      const auto& r = reports.back();
-      std::cout << std::left << std::setw(16) << r.zone << std::right << std::setw(10)
-                << r.tetrahedra << std::setw(12) << r.boundary_triangles << std::fixed
-                << std::setprecision(2) << std::setw(10) << r.geometry_seconds << std::setw(10)
-                << r.mesh_seconds << '\n'
-                << std::flush;
+      print_zone(reports.back());
+      cells += reports.back().tetrahedra;
+      progress.update(static_cast<double>(reports.size()),
+                      child.zone + ": " + std::to_string(reports.back().tetrahedra) + " cells (" +
+                          std::to_string(cells) + " so far)");
     } catch (const std::exception& e) {
       if (first_error.empty()) first_error = e.what();
       std::cerr << "flight_mesh: " << e.what() << '\n';
     }
   }
   if (!first_error.empty()) throw std::runtime_error("not every zone was meshed (errors above)");
+  const auto order = [&](const cfd::ZoneMeshReport& r) {
+    return std::find(zones.begin(), zones.end(), r.zone) - zones.begin();
+  };
+  std::sort(reports.begin(), reports.end(),
+            [&](const auto& a, const auto& b) { return order(a) < order(b); });
+  progress.finish(std::to_string(zones.size()) + " zones, " + std::to_string(cells) + " cells");
   return reports;
 }
 
@@ -219,7 +257,12 @@ int run(const Options& o) {
             << std::left << std::setw(16) << "zone" << std::right << std::setw(10) << "tets"
             << std::setw(12) << "triangles" << std::setw(10) << "occ [s]" << std::setw(10)
             << "mesh [s]" << '\n';
-  const auto reports = mesh_all(vehicle, preset, zones, o.output_dir, o.jobs);
+  // Progress per zone done; the time left is the zones' mean rate so far times the zones left.
+  // The fuselage zone holds about a third of the cells and takes longer than a rotor zone, so
+  // while it is still being meshed the estimate is low; it is done before the last rotor zones.
+  flight::Progress progress({"mesh", "zone", static_cast<double>(zones.size())},
+                            {flight::progress_output(2, !o.progress)});
+  const auto reports = mesh_all(vehicle, preset, zones, o.output_dir, o.jobs, progress);
   cfd::write_zone_manifest(o.output_dir + "/" + cfd::zone_manifest_file,
                            cfd::make_zone_manifest(vehicle, o.vehicle_path, preset));
   long long total = 0;
@@ -260,6 +303,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("!--no-mass-properties", o.mass_properties,
                "skip the mass properties of the meshed airframe");
+  app.add_flag("!--no-progress", o.progress, "no progress per zone on stderr");
   app.add_flag("--check", o.check, "read every zone back into a cfd::Mesh and list its patches");
   app.add_option("--blade-size", o.size_overrides.blade_m,
                  "override: element size on the blades [m]");

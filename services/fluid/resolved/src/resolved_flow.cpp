@@ -6,6 +6,7 @@
 #include "cfd/sliding_interface.hpp"
 #include "cfd/snapshot.hpp"
 #include "cfd/solver.hpp"
+#include "flight/progress.hpp"
 #include "resolved/flow_checkpoint.hpp"
 #include "resolved/load_split.hpp"
 #include "resolved/vehicle_zones.hpp"
@@ -37,6 +38,18 @@ std::vector<RotorAxis> rotor_axes(const Vehicle& vehicle, const cfd::SlidingMesh
     axes.push_back({vehicle.rotors[i].axis, static_cast<double>(vehicle.rotors[i].spin),
                     sliding.rotating_zones()[i].axis_point * scales.length_m});  // [L] -> [m]
   return axes;
+}
+
+// The spin-up's progress (flight/progress.hpp): in the log (stderr) always, and on
+// options.progress_fd too when given. The fluid's stderr is its log file under flight.sh, and
+// the spin-up runs before the fluid joins the lock-step (nothing is published yet, so neither
+// FluidStatus nor the monitor can show it); flight.sh therefore hands the fluid its own
+// terminal as a file descriptor (--progress-fd 3), where the spin-up's line shows until the
+// flight, and with it the monitor's line, begins.
+std::vector<ProgressOutput> spin_up_progress_outputs(const ResolvedOptions& options) {
+  std::vector<ProgressOutput> outputs{progress_output(2)};
+  if (options.progress_fd >= 0) outputs.push_back(progress_output(options.progress_fd));
+  return outputs;
 }
 
 }  // namespace
@@ -99,17 +112,23 @@ void ResolvedFlow::spin_up(double speed_rad_s, double duration_s, double dt_s) {
   std::vector<double> speeds(parts_->vehicle.rotors.size());
   const fluid::BodyMotion still;  // held at the origin, at rest
   spinning_up_ = true;
+  Progress progress({"spin-up", "step", static_cast<double>(steps)}, spin_up_progress_outputs(options_));
   for (long n = 0; n < steps; ++n) {
     // Linear ramp over the first half, then the hover speed.
     const double fraction = std::min(1.0, 2.0 * static_cast<double>(n + 1) / static_cast<double>(steps));
     std::fill(speeds.begin(), speeds.end(), fraction * speed_rad_s);
     const fluid::AeroLoads l = step(still, speeds, dt_s);
-    if ((n + 1) % std::max(1L, steps / 10) == 0 || n + 1 == steps)
-      std::fprintf(stderr, "fluid: spin-up %ld/%ld steps (%.0f rad/s): lift %.0f N, %d inner iterations, residual %.2e -> %.2e\n",
-                   n + 1, steps, fraction * speed_rad_s, l.force_world.y(), last_iterations_, last_residual_initial_,
-                   last_residual_final_);
+    progress.update(static_cast<double>(n + 1), spin_up_detail(fraction * speed_rad_s, l.force_world.y()));
   }
+  progress.finish();
   spinning_up_ = false;
+}
+
+std::string ResolvedFlow::spin_up_detail(double speed_rad_s, double lift_N) const {
+  char text[160];
+  std::snprintf(text, sizeof text, "%.0f rad/s, lift %.0f N, %d inner iterations, residual %.2e -> %.2e", speed_rad_s,
+                lift_N, last_iterations_, last_residual_initial_, last_residual_final_);
+  return text;
 }
 
 fluid::AeroLoads ResolvedFlow::step(const fluid::BodyMotion& motion, std::span<const double> rotor_speed_rad_s,

@@ -2,6 +2,7 @@
 
 #include "flight/frames.hpp"
 #include "flight/json_config.hpp"
+#include "flight/progress.hpp"
 #include "flight/scenario.hpp"
 #include "flight_log/flight_log.hpp"
 #include "flight_log/history.hpp"
@@ -13,45 +14,19 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <thread>
-#include <unistd.h>
 
 namespace flight::monitor {
 namespace {
 
-class Progress {
- public:
-  // first: the step this run starts at (a resumed flight's estimate counts only its own steps).
-  Progress(bool enabled, std::uint64_t steps, std::uint64_t first)
-      : enabled_(enabled), steps_(steps), first_(first), tty_(isatty(2)) {}
-  void update(const msg::VehicleState& s, const msg::AutopilotStatus& a) {
-    if (!enabled_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_ < std::chrono::seconds(1) && !s.last) return;
-    last_ = now;
-    const double elapsed = std::chrono::duration<double>(now - start_).count();
-    const double done = steps_ ? static_cast<double>(s.step) / static_cast<double>(steps_) : 1.0;
-    const double done_here = steps_ > first_ ? static_cast<double>(s.step - std::min(s.step, first_)) /
-                                                   static_cast<double>(steps_ - first_)
-                                             : 1.0;
-    const double left = done_here > 0.0 ? elapsed * (1.0 - done_here) / done_here : 0.0;
-    const double speed = std::hypot(s.velocity[0], s.velocity[2]) * 3.6;
-    std::fprintf(stderr,
-                 "%st = %6.2f s  step %llu/%llu  %3.0f%%  elapsed %.0f s  left ~%.0f s  |  "
-                 "%5.1f km/h  roll %5.1f deg  altitude %6.1f m  phase %u%s",
-                 tty_ ? "\r" : "", s.time, static_cast<unsigned long long>(s.step),
-                 static_cast<unsigned long long>(steps_), 100.0 * done, elapsed, left, speed,
-                 rad_to_deg(a.roll), s.position[1], a.phase, tty_ && !s.last ? "" : "\n");
-  }
-
- private:
-  bool enabled_;
-  std::uint64_t steps_;
-  std::uint64_t first_;
-  bool tty_;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-  std::chrono::steady_clock::time_point last_{};
-};
+// What the flight's progress line (flight/progress.hpp) says beside the step count.
+std::string flight_detail(const msg::VehicleState& s, const msg::AutopilotStatus& a) {
+  char text[160];
+  std::snprintf(text, sizeof text, "t = %.2f s, %.1f km/h, roll %.1f deg, altitude %.1f m, phase %u", s.time,
+                std::hypot(s.velocity[0], s.velocity[2]) * 3.6, rad_to_deg(a.roll), s.position[1], a.phase);
+  return text;
+}
 
 // Whether the autopilot publishes AutopilotStatus, decided once the first step's command has
 // come: its participant is then discovered, and a status writer of it would be matched with
@@ -201,7 +176,10 @@ analysis::FlightSummary run(const MonitorOptions& o, bus::Participant& participa
 
   const service::Checkpoints checkpoints(o.service.checkpoint, "monitor");
   Log log(o, checkpoints, scenario);
-  Progress progress(o.progress, info.step_count, checkpoints.first_step());
+  // On stderr, flight.sh's terminal or log; the time left from this run's steps (a resumed
+  // flight's estimate counts only its own), timed from this run's first whole step, so that
+  // the lock-step's start does not count as flight.
+  std::optional<Progress> progress;
   flight_log::StepRecord step;
   for (std::uint64_t k = checkpoints.first_step();; ++k) {
     if (checkpoints.due(k)) log.save(k);
@@ -211,9 +189,14 @@ analysis::FlightSummary run(const MonitorOptions& o, bus::Participant& participa
     if (*log.use_status) step.status = in.status.wait_for(k);
     step.loads = in.loads.wait_for(k);
     log.fluid_compute_s += in.fluid.wait_for(k).wall_time;
-    progress.update(step.state, log.add(step));
+    const msg::AutopilotStatus status = log.add(step);
+    if (!progress)
+      progress.emplace(ProgressTask{"flight", "step", static_cast<double>(info.step_count), static_cast<double>(k)},
+                       std::vector{progress_output(2, !o.progress)});
+    progress->update(static_cast<double>(step.state.step), flight_detail(step.state, status));
     if (step.state.last) break;
   }
+  progress->finish();
   log.close();
   const double wall_s = log.wall_s();
 

@@ -35,6 +35,7 @@ struct ResolvedOptions {
   std::string snapshot_dir;          // "" = no field snapshots
   int snapshot_every = 0;            // [steps] 0 = none
   int threads = 0;                   // OpenMP threads, 0 = the default
+  int progress_fd = -1;              // the spin-up's progress also on this open file descriptor (-1: log only)
 };
 
 // One physical step at a time; what the fluid service's Fidelity interface calls.
@@ -66,6 +67,8 @@ class ResolvedFlow {
  private:
   struct Parts;  // the manifest, the sliding mesh, the solver, the walls (resolved_flow.cpp)
   void write_snapshot_if_due();
+  // What a spin-up progress line says beside the step count.
+  std::string spin_up_detail(double speed_rad_s, double lift_N) const;
 
   std::unique_ptr<Parts> parts_;
   ResolvedOptions options_;
