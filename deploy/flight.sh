@@ -472,10 +472,11 @@ for ((;;)); do
   fi
   break
 done
-for role in dynamics autopilot fluid recorder; do
-  [[ -s "$tails/$role" ]] && sed "s/^/[$role] /" "$tails/$role" >&2
-done
 if ((status)); then
+  # The services' last words, which say why (a clean flight's are in its logs and stay there).
+  for role in dynamics autopilot fluid recorder; do
+    [[ -s "$tails/$role" ]] && sed "s/^/[$role] /" "$tails/$role" >&2
+  done
   echo "flight.sh: the flight failed (exit status non-zero from: ${failed[*]}); the last lines of each log are above," \
        "the logs in $out" >&2
   exit 1

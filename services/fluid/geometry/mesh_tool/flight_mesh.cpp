@@ -257,9 +257,12 @@ int run(const Options& o) {
             << std::left << std::setw(16) << "zone" << std::right << std::setw(10) << "tets"
             << std::setw(12) << "triangles" << std::setw(10) << "occ [s]" << std::setw(10)
             << "mesh [s]" << '\n';
-  // Progress per zone done; the time left is the zones' mean rate so far times the zones left.
-  // The fuselage zone holds about a third of the cells and takes longer than a rotor zone, so
-  // while it is still being meshed the estimate is low; it is done before the last rotor zones.
+  // Progress per zone done; the time left is the zones' mean rate so far times the zones left
+  // (the cells of a zone are known only once it is meshed, so they cannot weigh the estimate).
+  // The fuselage zone (half the cells of the coarse sd03) takes one job for most of the run
+  // while the rotor zones, alike, pass through the other; the estimate errs long once it is
+  // done. Coarse sd03, 2 jobs, loaded machine (2026-12-21): 1 min 27 s in all; "left ~1 min
+  // 52 s" after the first zone (at 14 s), "~55 s" after the fifth (at 1 min 09 s, 18 s left).
   flight::Progress progress({"mesh", "zone", static_cast<double>(zones.size())},
                             {flight::progress_output(2, !o.progress)});
   const auto reports = mesh_all(vehicle, preset, zones, o.output_dir, o.jobs, progress);
