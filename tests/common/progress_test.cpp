@@ -89,6 +89,18 @@ TEST(Progress, TerminalRewritesOneLineInPlaceAtMostTwiceASecondAndEndsItAtTheFin
   EXPECT_EQ(text.find("t = 1\033"), std::string::npos) << "redrawn within half a second: " << text;
 }
 
+TEST(Progress, TerminalLineLeftOpenByAFailedTaskIsEndedWhenTheProgressGoes) {
+  Capture out;
+  double now = 0.0;
+  {
+    Progress p({"spin-up", "step", 100}, {{out.fd(), ProgressMode::terminal}}, [&] { return now; });
+    p.update(3);
+    EXPECT_EQ(count(out.text(), "\n"), 0u);
+  }  // an exception would leave the same way
+  EXPECT_TRUE(out.text().ends_with("\033[K\n")) << out.text();
+  EXPECT_EQ(count(out.text(), "\n"), 1u);
+}
+
 TEST(Progress, LogGetsAPlainLineAtTheStartAndAtEveryTenthOfTheWorkAndNoRepeatAtTheFinish) {
   Capture out;
   double now = 0.0;

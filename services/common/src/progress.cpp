@@ -79,6 +79,11 @@ Progress::Progress(ProgressTask task, std::vector<ProgressOutput> outputs, Clock
   start_s_ = clock_();
 }
 
+Progress::~Progress() {
+  for (const Output& o : outputs_)
+    if (o.line_open) write_all(o.where.fd, "\n");
+}
+
 std::string Progress::line(double done, double elapsed_s, std::string_view detail) const {
   std::string text = "[";
   text += task_.name + "] " + task_.unit + " " + count_text(done) + " of " + count_text(task_.total);
@@ -124,6 +129,7 @@ void Progress::emit(Output& o, double now_s, bool final) {
     text += line(done_, now_s - start_s_, detail_);
     text += final ? "\033[K\n" : "\033[K";
     write_all(o.where.fd, text);
+    o.line_open = !final;
   } else {
     const std::string key = count_text(done_) + " " + detail_;
     if (final ? key == o.last_text : !first && tenth <= o.last_tenth && now_s - o.last_s < log_interval_s) return;

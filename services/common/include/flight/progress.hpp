@@ -57,6 +57,11 @@ class Progress {
   using Clock = std::function<double()>;  // [s] monotonic; steady_clock unless a test gives one
 
   Progress(ProgressTask task, std::vector<ProgressOutput> outputs, Clock clock = {});
+  // Ends a terminal's line that finish() did not (the task failed): what follows, an error
+  // most likely, starts on a line of its own.
+  ~Progress();
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
 
   // `done` units of the total are done (first <= done <= total); shows it where due.
   void update(double done, std::string_view detail = {});
@@ -76,6 +81,7 @@ class Progress {
     double last_s = 0.0;       // [s] of the clock when it last got a line
     int last_tenth = -1;       // lines: the tenth of the work at its last line (-1: none yet)
     std::string last_text;     // lines: the detail and done of its last line, to skip repeats
+    bool line_open = false;    // terminal: a line without its newline is showing
   };
   void show(bool final);
   void emit(Output& o, double now_s, bool final);
