@@ -281,6 +281,32 @@ PY
     [[ "$(cat "$work/quiet.out")" == "flight.sh: wrote $work/quiet/history.csv, $work/quiet/summary.json and $work/quiet/flight.mcap" ]] \
       || fail "--quiet wrote more than where the flight is: $(cat "$work/quiet.out")"
     ;;
+  resolved_plain_output_shows_the_mesh_and_spin_up_progress_before_the_flight)
+    # The resolved fidelity's long waits, as plain lines: flight_mesh's zones (a deliberately
+    # tiny sd03 mesh, about 94,000 cells), then through flight.sh the fluid's spin-up, which the
+    # fluid writes on flight.sh's stderr (fd 3) as well as in its log, then the flight's steps.
+    "$FLIGHT_BUILD_DIR/services/fluid/mesh_tool/flight_mesh" --vehicle "$here/vehicles/sd03.json" --no-mass-properties \
+      --preset coarse --blade-size 0.07 --hub-size 0.07 --interface-size 0.3 --fuselage-size 0.5 \
+      --farfield-size 20 --output "$work/mesh" > "$work/mesh.out" 2> "$work/mesh.err" || fail "flight_mesh: $(cat "$work/mesh.err")"
+    cat "$work/mesh.err"
+    for k in 1 9; do
+      grep -qE "^\[mesh\] zone $k of 9 " "$work/mesh.err" || fail "no progress line for zone $k of 9"
+    done
+    grep -qE '^\[mesh\] zone 9 of 9  100 %  took .*  \|  9 zones, [0-9]+ cells$' "$work/mesh.err" || fail "no last line with the cells"
+    "$here/deploy/flight.sh" --no-setup --fidelity resolved --mesh-dir "$work/mesh" --spin-up 0.01 --end-time 0.002 \
+      --no-compare --domain 136 --out "$work/r" > "$work/r.out" 2> "$work/r.err" || fail "the flight failed: $(cat "$work/r.err")"
+    cat "$work/r.err"
+    ! grep -q $'[\r\033]' "$work/r.err" || fail "terminal control characters in a log"
+    grep -q "^flight.sh: starting the services .* the rotors spin up" "$work/r.err" || fail "no line that says the spin-up comes"
+    grep -qE '^\[spin-up\] step 1 of 10 .* left ~.*  \|  [0-9]+ rad/s, lift [-0-9]+ N' "$work/r.err" \
+      || fail "no spin-up line with its speed, lift and time left"
+    grep -qE '^\[spin-up\] step 10 of 10  100 %  took ' "$work/r.err" || fail "the spin-up's progress does not end"
+    grep -qE '^\[spin-up\] step 10 of 10 ' "$work/r/fluid.log" || fail "the fluid's log lost the spin-up"
+    [[ $(grep -n '^\[spin-up\] step 10 of 10' "$work/r.err" | cut -d: -f1) -lt $(grep -n '^\[flight\] step 0 of 2' "$work/r.err" | cut -d: -f1) ]] \
+      || fail "the flight's progress began before the spin-up ended"
+    grep -qE '^\[flight\] step 2 of 2  100 %  took ' "$work/r.err" || fail "the flight's progress does not end"
+    grep -qE '^ +resolved$' "$work/r.out" || fail "no summary table"
+    ;;
   *) fail "unknown case $1" ;;
 esac
 echo "PASSED: $1"
