@@ -88,6 +88,7 @@ declare -A done_role=()  # role -> 1 once it has exited
 stop_signal=""           # INT or TERM once a stop was asked for
 on_stop_signal() {  # INT|TERM
   local r
+  [[ ! -t 2 || ${quiet:-0} == 1 ]] || echo >&2  # below the progress line a terminal may show
   if [[ -n "$stop_signal" ]]; then
     echo "flight.sh: SIG$1 again: killing every service now" >&2
     for r in "${!pid[@]}"; do [[ -n "${done_role[$r]:-}" ]] || kill -9 "${pid[$r]}" 2>/dev/null || true; done
@@ -466,6 +467,7 @@ for ((;;)); do
     done
     k="$(newest_checkpoint)"
     if [[ -n "$k" ]]; then attempt_flags=(--resume-step "$k"); else attempt_flags=(); fi
+    [[ ! -t 2 || $quiet == 1 ]] || echo >&2  # below the killed monitor's progress line
     echo "flight.sh: ${failed[0]} failed (logs $out/*.attempt$restarts.log): restart $restarts of" \
          "$max_restarts from step ${k:-0}" >&2
     continue
@@ -528,7 +530,10 @@ fi
 if [[ $quiet == 0 ]]; then
   echo
   "$here/deploy/compare_flights.py" "${summaries[@]}" || true
-  echo "wall time from launch: $((SECONDS / 60)) min $((SECONDS % 60)) s (set-up, meshes, spin-up, flight, report)"
+  phases="set-up, flight, report"
+  [[ "$fidelity" == bemt ]] || phases="set-up, meshes, spin-up, flight, report"
+  (( ${#summaries[@]} == 1 )) || phases+=", the bemt flight"
+  echo "wall time from launch: $((SECONDS / 60)) min $((SECONDS % 60)) s ($phases)"
   echo
   [[ -f "$out/report/summary.md" ]] && echo "report      $out/report/summary.md"
   for figure in "$out"/report/*.png; do [[ -f "$figure" ]] && echo "figure      $figure"; done

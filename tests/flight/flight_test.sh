@@ -302,7 +302,7 @@ PY
       || fail "no spin-up line with its speed, lift and time left"
     grep -qE '^\[spin-up\] step 10 of 10  100 %  took ' "$work/r.err" || fail "the spin-up's progress does not end"
     grep -qE '^\[spin-up\] step 10 of 10 ' "$work/r/fluid.log" || fail "the fluid's log lost the spin-up"
-    [[ $(grep -n '^\[spin-up\] step 10 of 10' "$work/r.err" | cut -d: -f1) -lt $(grep -n '^\[flight\] step 0 of 2' "$work/r.err" | cut -d: -f1) ]] \
+    [[ $(grep -n '^\[spin-up\] step 10 of 10' "$work/r.err" | cut -d: -f1) -lt $(grep -n '^\[flight\] step' "$work/r.err" | head -n 1 | cut -d: -f1) ]] \
       || fail "the flight's progress began before the spin-up ended"
     grep -qE '^\[flight\] step 2 of 2  100 %  took ' "$work/r.err" || fail "the flight's progress does not end"
     grep -qE '^ +resolved$' "$work/r.out" || fail "no summary table"

@@ -177,8 +177,9 @@ analysis::FlightSummary run(const MonitorOptions& o, bus::Participant& participa
   const service::Checkpoints checkpoints(o.service.checkpoint, "monitor");
   Log log(o, checkpoints, scenario);
   // On stderr, flight.sh's terminal or log; the time left from this run's steps (a resumed
-  // flight's estimate counts only its own), timed from this run's first whole step, so that
-  // the lock-step's start does not count as flight.
+  // flight's estimate counts only its own), timed from the end of this run's second step: the
+  // first exchange of every topic takes seconds more than any step after it (3 to 4 s on
+  // 2026-12-21, bemt or resolved), which would make the first estimates hours long.
   std::optional<Progress> progress;
   flight_log::StepRecord step;
   for (std::uint64_t k = checkpoints.first_step();; ++k) {
@@ -190,13 +191,13 @@ analysis::FlightSummary run(const MonitorOptions& o, bus::Participant& participa
     step.loads = in.loads.wait_for(k);
     log.fluid_compute_s += in.fluid.wait_for(k).wall_time;
     const msg::AutopilotStatus status = log.add(step);
-    if (!progress)
+    if (!progress && (k > checkpoints.first_step() || step.state.last))
       progress.emplace(ProgressTask{"flight", "step", static_cast<double>(info.step_count), static_cast<double>(k)},
                        std::vector{progress_output(2, !o.progress)});
-    progress->update(static_cast<double>(step.state.step), flight_detail(step.state, status));
+    if (progress) progress->update(static_cast<double>(step.state.step), flight_detail(step.state, status));
     if (step.state.last) break;
   }
-  progress->finish();
+  if (progress) progress->finish();
   log.close();
   const double wall_s = log.wall_s();
 
