@@ -7,8 +7,10 @@
 // vehicle, preset and geometry as meshed, rotor zone placement, what every patch is;
 // geometry/zone_manifest.hpp) and <output>/mesh_report.txt, and prints the cells per zone, the
 // geometry and meshing wall times, and the mass properties of the meshed airframe against the
-// simple-solid estimate. Each zone is meshed in its own child process (Gmsh keeps global state,
-// and Gmsh 4.8 may assert when one process meshes several geometries), --jobs at a time.
+// simple-solid estimate, and on stderr its progress per zone with the time left
+// (flight/progress.hpp; --no-progress: none). Each zone is meshed in its own child process
+// (Gmsh keeps global state, and Gmsh 4.8 may assert when one process meshes several
+// geometries), --jobs at a time.
 // The vehicle file is read through flight::load_vehicle (1..8 rotors), which refuses bad files
 // naming the file, the key and what was expected; the exit status is then 2.
 
