@@ -241,7 +241,7 @@ fi
 if [[ "$fidelity" == resolved ]]; then
   mesh_dir="${mesh_dir:-$here/meshes/sd03-$mesh_preset}"
   if [[ ! -f "$mesh_dir/zones.json" ]]; then  # the zone manifest, written last by flight_mesh
-    echo "flight.sh: making the $mesh_preset meshes in $mesh_dir (flight_mesh, once)" >&2
+    say "making the $mesh_preset meshes in $mesh_dir (flight_mesh, once)"
     # Its table goes to mesh.log; its progress per zone and its errors to the terminal (stderr).
     mesh_flags=(--vehicle "$here/vehicles/sd03.json" --preset "$mesh_preset" --output "$mesh_dir")
     if [[ $quiet == 1 ]]; then
