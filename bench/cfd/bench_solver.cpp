@@ -31,12 +31,8 @@ double process_cpu_seconds() {
   return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
-template <class T>
-std::size_t bytes_of(const std::vector<T>& v) {
-  return v.capacity() * sizeof(T);
-}
-
 std::size_t mesh_bytes(const cfd::Mesh& m) {
+  using cfd::bytes_of;  // cfd/mesh_motion.hpp
   return bytes_of(m.node_position) + bytes_of(m.cell_type) + bytes_of(m.cell_node_offset) + bytes_of(m.cell_node) +
          bytes_of(m.cell_volume) + bytes_of(m.cell_centroid) + bytes_of(m.face_owner) + bytes_of(m.face_neighbour) +
          bytes_of(m.face_area_vector) + bytes_of(m.face_centroid) + bytes_of(m.face_node_offset) +

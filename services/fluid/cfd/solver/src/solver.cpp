@@ -22,18 +22,16 @@ namespace {
 // the serial sum over blocks costs nothing.
 constexpr Index sum_block_size = 2048;
 
-template <class T>
-std::size_t bytes_of(const std::vector<T>& v) {
-  return v.capacity() * sizeof(T);
-}
-
 }  // namespace
 
-Solver::Solver(const Mesh& mesh, const SolverConfig& config) : Solver(mesh, config, nullptr) {}
+Solver::Solver(const Mesh& mesh, const SolverConfig& config)
+    : Solver(mesh, config, [&](const CellStencil&) { return std::make_unique<RigidMotion>(mesh); }) {}
 
-Solver::Solver(SlidingMesh& sliding, const SolverConfig& config) : Solver(sliding.mesh(), config, &sliding) {}
+Solver::Solver(SlidingMesh& sliding, const SolverConfig& config)
+    : Solver(sliding.mesh(), config,
+             [&](const CellStencil& stencil) { return std::make_unique<SlidingMotion>(sliding, stencil); }) {}
 
-Solver::Solver(const Mesh& mesh, const SolverConfig& config, SlidingMesh* sliding)
+Solver::Solver(const Mesh& mesh, const SolverConfig& config, const MotionFactory& make_motion)
     : mesh_(mesh),
       config_(config),
       stencil_(build_cell_stencil(mesh)),
@@ -67,199 +65,15 @@ Solver::Solver(const Mesh& mesh, const SolverConfig& config, SlidingMesh* slidin
   }
   block_sum_.assign((cells + sum_block_size - 1) / sum_block_size, 0.0);
 
-  sliding_ = sliding;
-  for (const Patch& patch : mesh.patches)
-    if (patch.kind == BoundaryKind::interface && sliding_ == nullptr)
-      throw std::runtime_error("patch '" + patch.name + "': a sliding interface needs the sliding-mesh solver (Solver(SlidingMesh&, ...))");
-  if (sliding_ == nullptr) return;
-  // The stencil vectors of rotating cells as they would be at zero angles, to rotate from.
-  unrotated_to_face_ = stencil_.to_face;
-  unrotated_weight_ = stencil_.least_squares_weight;
-  for (Index c = 0; c < cells; ++c) {
-    const int z = sliding_->rotating_zone_of_cell(c);
-    if (z < 0) continue;
-    const Eigen::Matrix3d back = sliding_->rotation(static_cast<std::size_t>(z)).transpose();
-    for (Index e = stencil_.offset[c]; e < stencil_.offset[c + 1]; ++e) {
-      unrotated_to_face_[e] = back * stencil_.to_face[e];
-      unrotated_weight_[e] = back * stencil_.least_squares_weight[e];
-    }
-  }
-  interface_cell_slot_.assign(cells, -1);
-  interface_slot_of_face_.assign(faces, -1);
-  for (Index f = mesh.interior_face_count; f < faces; ++f) {
-    if (!sliding_->is_interface_face(f)) continue;
-    interface_slot_of_face_[f] = static_cast<Index>(interface_faces_.size());
-    interface_faces_.push_back(f);
-    const Index owner = mesh.face_owner[f];
-    if (interface_cell_slot_[owner] < 0) {
-      interface_cell_slot_[owner] = static_cast<Index>(interface_cells_.size());
-      interface_cells_.push_back(owner);
-    }
-  }
-  interface_gradient_.resize(interface_cells_.size());
-  refresh_sliding_geometry();
+  motion_ = make_motion(stencil_);
+  motion_->refresh(moving_geometry(), false);
 }
 
-void Solver::refresh_sliding_geometry() {
-  if (sliding_ == nullptr) return;
-  sliding_geometry_stale_ = false;
-  const Index cells = mesh_.cell_count();
-  sliding_->update_interfaces(frame_velocity_, frame_angular_velocity_, grid_speed_normal_);
-  const Index faces = mesh_.face_count();
-#pragma omp parallel for schedule(static)
-  for (Index f = 0; f < faces; ++f) {  // the whole x_dot, as update_interfaces takes its normal part
-    const Vec3& x = mesh_.face_centroid[f];
-    const int z = sliding_->rotating_zone_of_cell(mesh_.face_owner[f]);
-    face_grid_velocity_[f] = frame_velocity_ + frame_angular_velocity_.cross(x);
-    if (z >= 0)
-      face_grid_velocity_[f] += sliding_->zone_angular_velocity(static_cast<std::size_t>(z))
-                                    .cross(x - sliding_->rotating_zones()[static_cast<std::size_t>(z)].axis_point);
-  }
-  // Faces and stencils of the rotating cells turn with them.
-#pragma omp parallel for schedule(static)
-  for (Index f = 0; f < faces; ++f)
-    if (sliding_->rotating_zone_of_cell(mesh_.face_owner[f]) >= 0)
-      geometry_.unit_normal[f] = mesh_.face_area_vector[f] / geometry_.area[f];
-#pragma omp parallel for schedule(static)
-  for (Index c = 0; c < cells; ++c) {
-    const int z = sliding_->rotating_zone_of_cell(c);
-    if (z < 0) continue;
-    const Eigen::Matrix3d& r = sliding_->rotation(static_cast<std::size_t>(z));
-    for (Index e = stencil_.offset[c]; e < stencil_.offset[c + 1]; ++e) {
-      stencil_.to_face[e] = r * unrotated_to_face_[e];
-      stencil_.least_squares_weight[e] = r * unrotated_weight_[e];
-    }
-  }
-  // Pieces per cell (in piece order: a fixed order of summation), and per interface face the
-  // cells across it with their overlap shares.
-  const std::vector<OverlapPiece>& pieces = sliding_->pieces();
-  cell_piece_offset_.assign(static_cast<std::size_t>(cells) + 1, 0);
-  for (const OverlapPiece& p : pieces) {
-    ++cell_piece_offset_[static_cast<std::size_t>(p.cell_a) + 1];
-    if (p.cell_b >= 0) ++cell_piece_offset_[static_cast<std::size_t>(p.cell_b) + 1];
-  }
-  for (Index c = 0; c < cells; ++c) cell_piece_offset_[c + 1] += cell_piece_offset_[c];
-  cell_piece_.resize(static_cast<std::size_t>(cell_piece_offset_[cells]));
-  cell_piece_sign_.resize(cell_piece_.size());
-  std::vector<Index> fill(cell_piece_offset_.begin(), cell_piece_offset_.end() - 1);
-  std::vector<std::vector<std::pair<Index, double>>> across(interface_faces_.size());
-  for (std::size_t k = 0; k < pieces.size(); ++k) {
-    const OverlapPiece& p = pieces[k];
-    Index e = fill[p.cell_a]++;
-    cell_piece_[e] = static_cast<Index>(k);
-    cell_piece_sign_[e] = 1.0;
-    if (p.cell_b < 0) continue;  // an uncovered remainder: a wall of cell_a only
-    e = fill[p.cell_b]++;
-    cell_piece_[e] = static_cast<Index>(k);
-    cell_piece_sign_[e] = -1.0;
-    if (p.overlap_area > 0.0) {
-      across[static_cast<std::size_t>(interface_slot_of_face_[p.face_a])].emplace_back(p.cell_b, p.overlap_area);
-      across[static_cast<std::size_t>(interface_slot_of_face_[p.face_b])].emplace_back(p.cell_a, p.overlap_area);
-    }
-  }
-  across_offset_.assign(1, 0);
-  across_cell_.clear();
-  across_weight_.clear();
-  for (const auto& list : across) {
-    double total = 0.0;
-    for (const auto& [cell, weight] : list) total += weight;
-    for (const auto& [cell, weight] : list) {
-      across_cell_.push_back(cell);
-      across_weight_.push_back(weight / total);
-    }
-    across_offset_.push_back(static_cast<Index>(across_cell_.size()));
-  }
-  piece_flux_.assign(pieces.size(), Conserved{});
-  piece_wave_area_.assign(pieces.size(), 0.0);
-  recompute_interface_least_squares();
+MovingGeometry Solver::moving_geometry() {
+  return MovingGeometry{stencil_, geometry_, grid_speed_normal_, face_grid_velocity_};
 }
 
-void Solver::recompute_interface_least_squares() {
-  // A cell with interface faces fits its gradient with, for each of them, the overlap-weighted
-  // mean of the cells across (value and centroid), so a linear field is fitted exactly across
-  // the interface as inside a zone. A face with nothing across (a gap in the interface) takes
-  // the cell's own value at the mirror point, as a wall would.
-  const Index count = static_cast<Index>(interface_cells_.size());
-#pragma omp parallel for schedule(static)
-  for (Index i = 0; i < count; ++i) {
-    const Index c = interface_cells_[static_cast<std::size_t>(i)];
-    const Index begin = stencil_.offset[c], end = stencil_.offset[c + 1];
-    std::vector<Vec3> offset(static_cast<std::size_t>(end - begin));
-    Eigen::Matrix3d normal_matrix = Eigen::Matrix3d::Zero();
-    for (Index e = begin; e < end; ++e) {
-      const Index other = stencil_.other[e];
-      const Index f = stencil_.face[e];
-      Vec3 d;
-      if (other >= 0) {
-        d = mesh_.cell_centroid[other] - mesh_.cell_centroid[c];
-      } else if (const Index slot = interface_slot_of_face_[f]; slot >= 0 && across_offset_[slot + 1] > across_offset_[slot]) {
-        Vec3 mean = Vec3::Zero();
-        for (Index k = across_offset_[slot]; k < across_offset_[slot + 1]; ++k)
-          mean += across_weight_[k] * mesh_.cell_centroid[across_cell_[k]];
-        d = mean - mesh_.cell_centroid[c];
-      } else {
-        const Vec3& n = geometry_.unit_normal[f];
-        d = 2.0 * stencil_.to_face[e].dot(n) * n;
-      }
-      offset[static_cast<std::size_t>(e - begin)] = d;
-      normal_matrix += d * d.transpose() / d.squaredNorm();
-    }
-    const Eigen::Matrix3d inverse = normal_matrix.inverse();
-    for (Index e = begin; e < end; ++e) {
-      const Vec3& d = offset[static_cast<std::size_t>(e - begin)];
-      stencil_.least_squares_weight[e] = inverse * d / d.squaredNorm();
-    }
-  }
-}
-
-void Solver::evaluate_piece_fluxes() {
-  const std::vector<OverlapPiece>& pieces = sliding_->pieces();
-  const Index piece_count = static_cast<Index>(pieces.size());
-  const bool second_order = config_.second_order;
-  const double inverse_dt = current_dt_ > 0.0 ? 1.0 / current_dt_ : 0.0;
-  auto state_at = [&](Index cell, const Vec3& x) {
-    Primitive w = w_[cell];
-    if (!second_order) return w;
-    const auto& gradient = interface_gradient_[static_cast<std::size_t>(interface_cell_slot_[cell])];
-    const Vec3 d = x - mesh_.cell_centroid[cell];
-    for (int k = 0; k < variable_count; ++k) w[k] += gradient[k].dot(d);
-    return w;
-  };
-#pragma omp parallel for schedule(static)
-  for (Index k = 0; k < piece_count; ++k) {
-    const OverlapPiece& p = pieces[k];
-    const double area = p.area_vector.norm();
-    if (!(area > 0.0)) {
-      piece_flux_[k] = Conserved{};
-      piece_wave_area_[k] = 0.0;
-      continue;
-    }
-    const Vec3 n = p.area_vector / area;
-    const double grid_speed = p.grid_flux / area;
-    Primitive left = state_at(p.cell_a, p.centroid);
-    Primitive right;
-    if (p.cell_b >= 0) {
-      right = state_at(p.cell_b, p.centroid);
-      if (!(left[0] > 0.0 && left[4] > 0.0 && right[0] > 0.0 && right[4] > 0.0)) {
-        left = w_[p.cell_a];
-        right = w_[p.cell_b];
-      }
-    } else {
-      if (!(left[0] > 0.0 && left[4] > 0.0)) left = w_[p.cell_a];
-      right = slip_wall_ghost(left, n, grid_speed);
-    }
-    // The relative Mach number of the low-Mach fix with the mean x_dot of the two sides (a rotor
-    // zone's side moves tangentially, the other does not).
-    const Vec3 grid_velocity = p.face_b >= 0 ? Vec3(0.5 * (face_grid_velocity_[p.face_a] + face_grid_velocity_[p.face_b]))
-                                             : face_grid_velocity_[p.face_a];
-    const double volume = p.cell_b >= 0 ? std::min(mesh_.cell_volume[p.cell_a], mesh_.cell_volume[p.cell_b])
-                                        : mesh_.cell_volume[p.cell_a];
-    const RoeOptions roe{config_.entropy_fix, config_.low_mach_fix, std::cbrt(volume) * inverse_dt};
-    const RiemannFlux result = roe_flux(left, right, n, area, grid_speed, roe, grid_velocity);
-    piece_flux_[k] = result.flux;
-    piece_wave_area_[k] = result.max_wave_speed * area;
-  }
-}
+void Solver::refresh_sliding_geometry() { motion_->refresh(moving_geometry(), false); }
 
 void Solver::set_state(const std::function<Primitive(const Vec3&)>& state_at) {
   for (Index c = 0; c < mesh_.cell_count(); ++c) {
@@ -275,83 +89,41 @@ void Solver::set_conserved(std::span<const Conserved> q) {
 }
 
 void Solver::set_zone_angular_speeds(std::span<const double> angular_speed) {
-  if (sliding_ == nullptr || angular_speed.size() != sliding_->rotating_zones().size())
-    throw std::invalid_argument("Solver::set_zone_angular_speeds: one speed per rotating zone of the sliding mesh");
-  for (std::size_t i = 0; i < angular_speed.size(); ++i) sliding_->set_angular_speed(i, angular_speed[i]);
+  motion_->set_zone_angular_speeds(angular_speed);
 }
 
 Solver::FlowState Solver::flow_state() const {
-  FlowState state{q_, q_n_, time_, previous_dt_, completed_steps_, {}};
-  if (sliding_ != nullptr)
-    for (std::size_t i = 0; i < sliding_->rotating_zones().size(); ++i) state.zone_angles.push_back(sliding_->angle(i));
-  return state;
+  return FlowState{q_, q_n_, time_, previous_dt_, completed_steps_, motion_->zone_angles()};
 }
 
 void Solver::restore_flow_state(const FlowState& state) {
   if (state.q.size() != q_.size() || state.q_n.size() != q_.size())
     throw std::invalid_argument("Solver::restore_flow_state: " + std::to_string(state.q.size()) +
                                 " cell states for a mesh of " + std::to_string(q_.size()) + " cells");
-  const std::size_t zones = sliding_ == nullptr ? 0 : sliding_->rotating_zones().size();
+  const std::size_t zones = motion_->rotating_zone_count();
   if (state.zone_angles.size() != zones)
     throw std::invalid_argument("Solver::restore_flow_state: " + std::to_string(state.zone_angles.size()) +
                                 " zone angles for a mesh of " + std::to_string(zones) + " rotating zones");
-  if (sliding_ != nullptr) sliding_->set_angles(state.zone_angles);
+  motion_->set_zone_angles(state.zone_angles);  // the geometry follows before the next march
   set_conserved(state.q);
   q_n_ = state.q_n;
   time_ = state.time;
   previous_dt_ = state.previous_dt;
   completed_steps_ = state.completed_steps;
-  sliding_geometry_stale_ = true;
 }
 
 void Solver::evaluate_fluxes() {
   // (MPI: the halo exchange of w_ goes here.)
   const BoundaryInputs inputs{free_stream_, grid_speed_normal_, face_grid_velocity_};
   compute_boundary_values(mesh_, geometry_, w_, inputs, boundary_w_);
-  // Interface faces: the "ghost" is the overlap-weighted mean of the cells across (for the
-  // gradients only; their fluxes come from the pieces).
-  for (std::size_t i = 0; i < interface_faces_.size(); ++i) {
-    const Index f = interface_faces_[i];
-    Primitive& ghost = boundary_w_[static_cast<std::size_t>(f - mesh_.interior_face_count)];
-    if (across_offset_[i + 1] == across_offset_[i]) {
-      ghost = w_[mesh_.face_owner[f]];
-      continue;
-    }
-    ghost = Primitive{};
-    for (Index k = across_offset_[i]; k < across_offset_[i + 1]; ++k)
-      for (int v = 0; v < variable_count; ++v) ghost[v] += across_weight_[k] * w_[across_cell_[k]][v];
-  }
+  motion_->interface_ghosts(w_, boundary_w_);
   if (config_.second_order)
     reconstruct_face_states(mesh_, stencil_, w_, boundary_w_, {config_.limiter, config_.venkatakrishnan_k},
                             entry_state_);
-  compute_face_fluxes(mesh_, stencil_, geometry_, w_, entry_state_, inputs,
-                      {config_.second_order, config_.entropy_fix, config_.low_mach_fix, current_dt_}, face_flux_,
-                      face_wave_area_);
-  if (sliding_ == nullptr) return;
-  for (const Index f : interface_faces_) {
-    face_flux_[f] = Conserved{};
-    face_wave_area_[f] = 0.0;
-  }
-  if (config_.second_order) {
-    // The limited gradient of each interface cell, recovered from its MUSCL face states
-    // (w_e - w_c = G (x_e - x_c) for every entry): to take it to the piece centroids.
-    const Index count = static_cast<Index>(interface_cells_.size());
-#pragma omp parallel for schedule(static)
-    for (Index i = 0; i < count; ++i) {
-      const Index c = interface_cells_[i];
-      Eigen::Matrix3d moment = Eigen::Matrix3d::Zero();
-      for (Index e = stencil_.offset[c]; e < stencil_.offset[c + 1]; ++e)
-        moment += stencil_.to_face[e] * stencil_.to_face[e].transpose();
-      const Eigen::Matrix3d inverse = moment.inverse();
-      for (int k = 0; k < variable_count; ++k) {
-        Vec3 sum = Vec3::Zero();
-        for (Index e = stencil_.offset[c]; e < stencil_.offset[c + 1]; ++e)
-          sum += (entry_state_[e][k] - w_[c][k]) * stencil_.to_face[e];
-        interface_gradient_[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)] = inverse * sum;
-      }
-    }
-  }
-  evaluate_piece_fluxes();
+  const ResidualOptions options{config_.second_order, config_.entropy_fix, config_.low_mach_fix, current_dt_};
+  compute_face_fluxes(mesh_, stencil_, geometry_, w_, entry_state_, inputs, options, face_flux_, face_wave_area_);
+  motion_->interface_fluxes(InterfaceFluxInputs{stencil_, w_, entry_state_, face_grid_velocity_, options}, face_flux_,
+                            face_wave_area_);
 }
 
 void Solver::choose_global_pseudo_time_step() {
@@ -364,8 +136,7 @@ void Solver::choose_global_pseudo_time_step() {
     for (Index c = block * sum_block_size; c < end; ++c) {
       double wave_area = 0.0;
       for (Index e = stencil_.offset[c]; e < stencil_.offset[c + 1]; ++e) wave_area += face_wave_area_[stencil_.face[e]];
-      if (sliding_ != nullptr)
-        for (Index e = cell_piece_offset_[c]; e < cell_piece_offset_[c + 1]; ++e) wave_area += piece_wave_area_[cell_piece_[e]];
+      motion_->pieces().add_wave_area(c, wave_area);
       smallest = std::min(smallest, config_.cfl * mesh_.cell_volume[c] / wave_area);
     }
     block_sum_[block] = smallest;
@@ -375,17 +146,7 @@ void Solver::choose_global_pseudo_time_step() {
 
 void Solver::set_rigid_motion(const Vec3& velocity, const Vec3& angular_velocity) {
   frame_angular_velocity_ = angular_velocity;
-  frame_velocity_ = velocity;
-  // The sliding mesh's grid speeds and piece grid fluxes depend on the motion too; step()
-  // recomputes them with the interfaces (once per step, however often the motion is set).
-  if (sliding_ != nullptr) {
-    sliding_geometry_stale_ = true;
-    return;
-  }
-  for (Index f = 0; f < mesh_.face_count(); ++f) {
-    face_grid_velocity_[f] = velocity + angular_velocity.cross(mesh_.face_centroid[f]);
-    grid_speed_normal_[f] = face_grid_velocity_[f].dot(geometry_.unit_normal[f]);
-  }
+  motion_->set_frame_motion(velocity, angular_velocity, moving_geometry());
 }
 
 Conserved Solver::cell_residual(Index c, double& wave_area) const {
@@ -399,14 +160,8 @@ Conserved Solver::cell_residual(Index c, double& wave_area) const {
     for (int k = 0; k < variable_count; ++k) residual[k] += sign * flux[k];
     wave_area += face_wave_area_[f];
   }
-  // Overlap pieces of the sliding interfaces, in piece order.
-  if (sliding_ != nullptr)
-    for (Index e = cell_piece_offset_[c]; e < cell_piece_offset_[c + 1]; ++e) {
-      const Conserved& flux = piece_flux_[cell_piece_[e]];
-      const double sign = cell_piece_sign_[e];
-      for (int k = 0; k < variable_count; ++k) residual[k] += sign * flux[k];
-      wave_area += piece_wave_area_[cell_piece_[e]];
-    }
+  // Overlap pieces of the sliding interfaces (none on a rigid mesh), in piece order.
+  motion_->pieces().gather(c, residual, wave_area);
   // Rotating body axes: the absolute momentum's components change by -omega x (rho u).
   const Vec3 momentum(q_[c][1], q_[c][2], q_[c][3]);
   const Vec3 axes_rotation = mesh_.cell_volume[c] * frame_angular_velocity_.cross(momentum);
@@ -547,11 +302,7 @@ IterationReport Solver::step(double dt) {
     throw std::logic_error("Solver::step needs TimeMode::dual_time_bdf2; use iterate_steady");
   const BackwardDifference bdf = backward_difference(dt, previous_dt_, completed_steps_ > 0);
   const auto interface_start = std::chrono::steady_clock::now();
-  if (sliding_ != nullptr) {
-    // The zones turn to their place at the end of the step (the BDF2 step is implicit).
-    sliding_->rotate(dt);
-    refresh_sliding_geometry();
-  }
+  motion_->advance(dt, moving_geometry());  // the zones turn to their place at the step's end
   const double interface_update_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - interface_start).count();
   q_nm1_.swap(q_n_);
@@ -586,7 +337,7 @@ void Solver::extrapolate_initial_guess(double dt) {
 IterationReport Solver::iterate_steady(int max_iterations, double residual_drop) {
   if (config_.time_mode != TimeMode::steady)
     throw std::logic_error("Solver::iterate_steady needs TimeMode::steady");
-  if (sliding_geometry_stale_) refresh_sliding_geometry();
+  motion_->refresh(moving_geometry(), true);
   return pseudo_time_march(BackwardDifference{}, 1, max_iterations, residual_drop);
 }
 
@@ -619,12 +370,8 @@ std::size_t Solver::bytes_allocated() const {
          bytes_of(inverse_volume_) +
          bytes_of(q_) + bytes_of(q_stage0_) + bytes_of(q_n_) + bytes_of(q_nm1_) + bytes_of(w_) +
          bytes_of(boundary_w_) + bytes_of(entry_state_) + bytes_of(face_flux_) + bytes_of(face_wave_area_) +
-         bytes_of(dtau_) + bytes_of(block_sum_) + bytes_of(unrotated_to_face_) + bytes_of(unrotated_weight_) +
-         bytes_of(interface_faces_) + bytes_of(interface_slot_of_face_) + bytes_of(across_offset_) +
-         bytes_of(across_cell_) + bytes_of(across_weight_) + bytes_of(interface_cells_) +
-         bytes_of(interface_cell_slot_) + bytes_of(interface_gradient_) + bytes_of(cell_piece_offset_) +
-         bytes_of(cell_piece_) + bytes_of(cell_piece_sign_) + bytes_of(piece_flux_) + bytes_of(piece_wave_area_) +
-         bytes_of(implicit_rhs_) + bytes_of(implicit_dq_) + bytes_of(implicit_diagonal_);
+         bytes_of(dtau_) + bytes_of(block_sum_) + motion_->bytes_allocated() + bytes_of(implicit_rhs_) +
+         bytes_of(implicit_dq_) + bytes_of(implicit_diagonal_);
 }
 
 }  // namespace cfd

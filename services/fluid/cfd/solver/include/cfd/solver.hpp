@@ -24,6 +24,7 @@
 #include "cfd/limiter.hpp"
 #include "cfd/lusgs.hpp"
 #include "cfd/mesh.hpp"
+#include "cfd/mesh_motion.hpp"
 #include "cfd/physics.hpp"
 #include "cfd/residual.hpp"
 #include "cfd/sliding_interface.hpp"
@@ -31,6 +32,7 @@
 #include <array>
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -83,11 +85,11 @@ class Solver {
   // state likewise. The mesh must outlive the solver.
   Solver(const Mesh& mesh, const SolverConfig& config);
   // The multi-axis sliding mesh (cfd/sliding_interface.hpp): the solver works on
-  // sliding.mesh(), and each step() first turns every rotating zone by its omega_i dt
-  // (SlidingMesh::rotate) and recomputes the interfaces' overlap pieces, the grid speeds and
-  // the gradient stencils of the cells that moved or touch an interface. The pieces' fluxes
-  // are added to their two cells (+ to side A, - to side B). `sliding` must outlive the solver
-  // and is changed only through it (or before it is built): set_zone_angular_speeds,
+  // sliding.mesh(), and each step() first turns every rotating zone by its omega_i dt and
+  // recomputes the interfaces' overlap pieces, the grid speeds and the gradient stencils of the
+  // cells that moved or touch an interface (SlidingMotion, cfd/mesh_motion.hpp). The pieces'
+  // fluxes are added to their two cells (+ to side A, - to side B). `sliding` must outlive the
+  // solver and is changed only through it (or before it is built): set_zone_angular_speeds,
   // restore_flow_state.
   Solver(SlidingMesh& sliding, const SolverConfig& config);
 
@@ -119,7 +121,7 @@ class Solver {
   // the motion for the next refresh.
   void refresh_sliding_geometry();
   // Flux of each overlap piece of the last residual evaluation (out of cell_a), for tests.
-  const std::vector<Conserved>& piece_fluxes() const { return piece_flux_; }
+  const std::vector<Conserved>& piece_fluxes() const { return motion_->pieces().flux; }
 
   // One physical step of dual time stepping (TimeMode::dual_time_bdf2).
   IterationReport step(double dt);
@@ -156,10 +158,11 @@ class Solver {
   const Vec3& frame_angular_velocity() const { return frame_angular_velocity_; }
 
  private:
-  Solver(const Mesh& mesh, const SolverConfig& config, SlidingMesh* sliding);
+  // The mesh's motion, made from the stencil as built for the mesh (rigid or sliding).
+  using MotionFactory = std::function<std::unique_ptr<MeshMotion>(const CellStencil&)>;
+  Solver(const Mesh& mesh, const SolverConfig& config, const MotionFactory& make_motion);
   void evaluate_fluxes();
-  void evaluate_piece_fluxes();
-  void recompute_interface_least_squares();
+  MovingGeometry moving_geometry();  // the arrays that motion_ keeps up to date
   // Stage `stage` (0 or 1) of one pseudo-time iteration; returns the RMS density residual
   // (of the unsteady residual at the stage's input state).
   double update_cells(int stage, const BackwardDifference& bdf);
@@ -189,24 +192,8 @@ class Solver {
   std::vector<double> grid_speed_normal_;
   std::vector<Vec3> face_grid_velocity_;  // x_dot per face [c], for the low-Mach fix's relative Mach number
   Vec3 frame_angular_velocity_ = Vec3::Zero();  // [c/L] rotation of the body axes
-  Vec3 frame_velocity_ = Vec3::Zero();          // [c] translation of the body axes
-
-  // Sliding mesh (null for a single rigid mesh).
-  SlidingMesh* sliding_ = nullptr;
-  bool sliding_geometry_stale_ = false;  // the motion changed since the last refresh
-  std::vector<Vec3> unrotated_to_face_, unrotated_weight_;  // stencil vectors at zero angles
-  std::vector<Index> interface_faces_;         // boundary faces of interface patches
-  std::vector<Index> interface_slot_of_face_;  // per face: index in interface_faces_, -1 if none
-  std::vector<Index> across_offset_;           // CSR per interface face: cells across, overlap weights
-  std::vector<Index> across_cell_;
-  std::vector<double> across_weight_;
-  std::vector<Index> interface_cells_;         // cells with an interface face
-  std::vector<Index> interface_cell_slot_;     // per cell: index in interface_cells_, -1 if none
-  std::vector<std::array<Vec3, variable_count>> interface_gradient_;  // limited, per interface cell
-  std::vector<Index> cell_piece_offset_, cell_piece_;  // CSR per cell: its pieces, piece order
-  std::vector<double> cell_piece_sign_;
-  std::vector<Conserved> piece_flux_;
-  std::vector<double> piece_wave_area_;
+  // How the mesh moves: rigidly with the body, or with sliding zones (cfd/mesh_motion.hpp).
+  std::unique_ptr<MeshMotion> motion_;
   std::vector<double> inverse_volume_;
 
   std::vector<Conserved> q_, q_stage0_, q_n_, q_nm1_;

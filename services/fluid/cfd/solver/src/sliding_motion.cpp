@@ -1,0 +1,318 @@
+// The flow numerics on the sliding mesh (cfd/mesh_motion.hpp): the geometry the solver reads
+// after every turn of the zones, the interface faces' ghosts, and the overlap pieces' fluxes.
+
+#include "cfd/mesh_motion.hpp"
+
+#include "cfd/boundary.hpp"
+#include "cfd/roe.hpp"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace cfd {
+
+SlidingMotion::SlidingMotion(SlidingMesh& sliding, const CellStencil& stencil)
+    : sliding_(sliding), mesh_(sliding.mesh()) {
+  const Index cells = mesh_.cell_count();
+  const Index faces = mesh_.face_count();
+  // The stencil vectors of rotating cells as they would be at zero angles, to rotate from.
+  unrotated_to_face_ = stencil.to_face;
+  unrotated_weight_ = stencil.least_squares_weight;
+  for (Index c = 0; c < cells; ++c) {
+    const int z = sliding_.rotating_zone_of_cell(c);
+    if (z < 0) continue;
+    const Eigen::Matrix3d back = sliding_.rotation(static_cast<std::size_t>(z)).transpose();
+    for (Index e = stencil.offset[c]; e < stencil.offset[c + 1]; ++e) {
+      unrotated_to_face_[e] = back * stencil.to_face[e];
+      unrotated_weight_[e] = back * stencil.least_squares_weight[e];
+    }
+  }
+  interface_cell_slot_.assign(cells, -1);
+  interface_slot_of_face_.assign(faces, -1);
+  for (Index f = mesh_.interior_face_count; f < faces; ++f) {
+    if (!sliding_.is_interface_face(f)) continue;
+    interface_slot_of_face_[f] = static_cast<Index>(interface_faces_.size());
+    interface_faces_.push_back(f);
+    const Index owner = mesh_.face_owner[f];
+    if (interface_cell_slot_[owner] < 0) {
+      interface_cell_slot_[owner] = static_cast<Index>(interface_cells_.size());
+      interface_cells_.push_back(owner);
+    }
+  }
+  interface_gradient_.resize(interface_cells_.size());
+}
+
+void SlidingMotion::set_frame_motion(const Vec3& velocity, const Vec3& angular_velocity, const MovingGeometry&) {
+  // The grid speeds and piece grid fluxes depend on the motion; advance() recomputes them with
+  // the interfaces (once per step, however often the motion is set).
+  frame_velocity_ = velocity;
+  frame_angular_velocity_ = angular_velocity;
+  stale_ = true;
+}
+
+void SlidingMotion::set_zone_angular_speeds(std::span<const double> angular_speed) {
+  if (angular_speed.size() != sliding_.rotating_zones().size())
+    throw std::invalid_argument("Solver::set_zone_angular_speeds: one speed per rotating zone of the sliding mesh");
+  for (std::size_t i = 0; i < angular_speed.size(); ++i) sliding_.set_angular_speed(i, angular_speed[i]);
+}
+
+std::vector<double> SlidingMotion::zone_angles() const {
+  std::vector<double> angles;
+  for (std::size_t i = 0; i < sliding_.rotating_zones().size(); ++i) angles.push_back(sliding_.angle(i));
+  return angles;
+}
+
+void SlidingMotion::set_zone_angles(std::span<const double> angles) {
+  sliding_.set_angles(angles);
+  stale_ = true;
+}
+
+void SlidingMotion::advance(double dt, const MovingGeometry& moving) {
+  sliding_.rotate(dt);
+  refresh(moving, false);
+}
+
+void SlidingMotion::refresh(const MovingGeometry& moving, bool only_if_stale) {
+  if (only_if_stale && !stale_) return;
+  stale_ = false;
+  sliding_.update_interfaces(frame_velocity_, frame_angular_velocity_, moving.grid_speed_normal);
+  update_grid_velocity(moving.grid_velocity);
+  rotate_stencils(moving);
+  index_pieces();
+  recompute_interface_least_squares(moving);
+}
+
+// The whole x_dot, as update_interfaces sets only its normal part.
+void SlidingMotion::update_grid_velocity(std::span<Vec3> grid_velocity) const {
+  const Index faces = mesh_.face_count();
+#pragma omp parallel for schedule(static)
+  for (Index f = 0; f < faces; ++f) {
+    const Vec3& x = mesh_.face_centroid[f];
+    const int z = sliding_.rotating_zone_of_cell(mesh_.face_owner[f]);
+    grid_velocity[f] = frame_velocity_ + frame_angular_velocity_.cross(x);
+    if (z >= 0)
+      grid_velocity[f] += sliding_.zone_angular_velocity(static_cast<std::size_t>(z))
+                              .cross(x - sliding_.rotating_zones()[static_cast<std::size_t>(z)].axis_point);
+  }
+}
+
+// Faces and stencils of the rotating cells turn with them.
+void SlidingMotion::rotate_stencils(const MovingGeometry& moving) const {
+  const Index cells = mesh_.cell_count();
+  const Index faces = mesh_.face_count();
+  FaceGeometry& geometry = moving.geometry;
+  CellStencil& stencil = moving.stencil;
+#pragma omp parallel for schedule(static)
+  for (Index f = 0; f < faces; ++f)
+    if (sliding_.rotating_zone_of_cell(mesh_.face_owner[f]) >= 0)
+      geometry.unit_normal[f] = mesh_.face_area_vector[f] / geometry.area[f];
+#pragma omp parallel for schedule(static)
+  for (Index c = 0; c < cells; ++c) {
+    const int z = sliding_.rotating_zone_of_cell(c);
+    if (z < 0) continue;
+    const Eigen::Matrix3d& r = sliding_.rotation(static_cast<std::size_t>(z));
+    for (Index e = stencil.offset[c]; e < stencil.offset[c + 1]; ++e) {
+      stencil.to_face[e] = r * unrotated_to_face_[e];
+      stencil.least_squares_weight[e] = r * unrotated_weight_[e];
+    }
+  }
+}
+
+// Pieces per cell (in piece order: a fixed order of summation), and per interface face the
+// cells across it with their overlap shares.
+void SlidingMotion::index_pieces() {
+  const Index cells = mesh_.cell_count();
+  const std::vector<OverlapPiece>& pieces = sliding_.pieces();
+  PieceFluxes& p = pieces_;
+  p.cell_offset.assign(static_cast<std::size_t>(cells) + 1, 0);
+  for (const OverlapPiece& piece : pieces) {
+    ++p.cell_offset[static_cast<std::size_t>(piece.cell_a) + 1];
+    if (piece.cell_b >= 0) ++p.cell_offset[static_cast<std::size_t>(piece.cell_b) + 1];
+  }
+  for (Index c = 0; c < cells; ++c) p.cell_offset[c + 1] += p.cell_offset[c];
+  p.cell_piece.resize(static_cast<std::size_t>(p.cell_offset[cells]));
+  p.cell_sign.resize(p.cell_piece.size());
+  std::vector<Index> fill(p.cell_offset.begin(), p.cell_offset.end() - 1);
+  std::vector<std::vector<std::pair<Index, double>>> across(interface_faces_.size());
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    const OverlapPiece& piece = pieces[k];
+    Index e = fill[piece.cell_a]++;
+    p.cell_piece[e] = static_cast<Index>(k);
+    p.cell_sign[e] = 1.0;
+    if (piece.cell_b < 0) continue;  // an uncovered remainder: a wall of cell_a only
+    e = fill[piece.cell_b]++;
+    p.cell_piece[e] = static_cast<Index>(k);
+    p.cell_sign[e] = -1.0;
+    if (piece.overlap_area > 0.0) {
+      across[static_cast<std::size_t>(interface_slot_of_face_[piece.face_a])].emplace_back(piece.cell_b, piece.overlap_area);
+      across[static_cast<std::size_t>(interface_slot_of_face_[piece.face_b])].emplace_back(piece.cell_a, piece.overlap_area);
+    }
+  }
+  across_offset_.assign(1, 0);
+  across_cell_.clear();
+  across_weight_.clear();
+  for (const auto& list : across) {
+    double total = 0.0;
+    for (const auto& [cell, weight] : list) total += weight;
+    for (const auto& [cell, weight] : list) {
+      across_cell_.push_back(cell);
+      across_weight_.push_back(weight / total);
+    }
+    across_offset_.push_back(static_cast<Index>(across_cell_.size()));
+  }
+  p.flux.assign(pieces.size(), Conserved{});
+  p.wave_area.assign(pieces.size(), 0.0);
+}
+
+void SlidingMotion::recompute_interface_least_squares(const MovingGeometry& moving) const {
+  // A cell with interface faces fits its gradient with, for each of them, the overlap-weighted
+  // mean of the cells across (value and centroid), so a linear field is fitted exactly across
+  // the interface as inside a zone. A face with nothing across (a gap in the interface) takes
+  // the cell's own value at the mirror point, as a wall would.
+  CellStencil& stencil = moving.stencil;
+  const FaceGeometry& geometry = moving.geometry;
+  const Index count = static_cast<Index>(interface_cells_.size());
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < count; ++i) {
+    const Index c = interface_cells_[static_cast<std::size_t>(i)];
+    const Index begin = stencil.offset[c], end = stencil.offset[c + 1];
+    std::vector<Vec3> offset(static_cast<std::size_t>(end - begin));
+    Eigen::Matrix3d normal_matrix = Eigen::Matrix3d::Zero();
+    for (Index e = begin; e < end; ++e) {
+      const Index other = stencil.other[e];
+      const Index f = stencil.face[e];
+      Vec3 d;
+      if (other >= 0) {
+        d = mesh_.cell_centroid[other] - mesh_.cell_centroid[c];
+      } else if (const Index slot = interface_slot_of_face_[f]; slot >= 0 && across_offset_[slot + 1] > across_offset_[slot]) {
+        Vec3 mean = Vec3::Zero();
+        for (Index k = across_offset_[slot]; k < across_offset_[slot + 1]; ++k)
+          mean += across_weight_[k] * mesh_.cell_centroid[across_cell_[k]];
+        d = mean - mesh_.cell_centroid[c];
+      } else {
+        const Vec3& n = geometry.unit_normal[f];
+        d = 2.0 * stencil.to_face[e].dot(n) * n;
+      }
+      offset[static_cast<std::size_t>(e - begin)] = d;
+      normal_matrix += d * d.transpose() / d.squaredNorm();
+    }
+    const Eigen::Matrix3d inverse = normal_matrix.inverse();
+    for (Index e = begin; e < end; ++e) {
+      const Vec3& d = offset[static_cast<std::size_t>(e - begin)];
+      stencil.least_squares_weight[e] = inverse * d / d.squaredNorm();
+    }
+  }
+}
+
+// Interface faces: the "ghost" is the overlap-weighted mean of the cells across (for the
+// gradients only; their fluxes come from the pieces).
+void SlidingMotion::interface_ghosts(std::span<const Primitive> cell_w, std::span<Primitive> boundary_w) const {
+  for (std::size_t i = 0; i < interface_faces_.size(); ++i) {
+    const Index f = interface_faces_[i];
+    Primitive& ghost = boundary_w[static_cast<std::size_t>(f - mesh_.interior_face_count)];
+    if (across_offset_[i + 1] == across_offset_[i]) {
+      ghost = cell_w[mesh_.face_owner[f]];
+      continue;
+    }
+    ghost = Primitive{};
+    for (Index k = across_offset_[i]; k < across_offset_[i + 1]; ++k)
+      for (int v = 0; v < variable_count; ++v) ghost[v] += across_weight_[k] * cell_w[across_cell_[k]][v];
+  }
+}
+
+void SlidingMotion::interface_fluxes(const InterfaceFluxInputs& inputs, std::span<Conserved> face_flux,
+                                     std::span<double> face_wave_area) {
+  for (const Index f : interface_faces_) {
+    face_flux[f] = Conserved{};
+    face_wave_area[f] = 0.0;
+  }
+  if (inputs.options.second_order) recover_interface_gradients(inputs);
+  evaluate_piece_fluxes(inputs);
+}
+
+// The limited gradient of each interface cell, recovered from its MUSCL face states
+// (w_e - w_c = G (x_e - x_c) for every entry): to take it to the piece centroids.
+void SlidingMotion::recover_interface_gradients(const InterfaceFluxInputs& inputs) {
+  const CellStencil& stencil = inputs.stencil;
+  const Index count = static_cast<Index>(interface_cells_.size());
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < count; ++i) {
+    const Index c = interface_cells_[i];
+    Eigen::Matrix3d moment = Eigen::Matrix3d::Zero();
+    for (Index e = stencil.offset[c]; e < stencil.offset[c + 1]; ++e)
+      moment += stencil.to_face[e] * stencil.to_face[e].transpose();
+    const Eigen::Matrix3d inverse = moment.inverse();
+    for (int k = 0; k < variable_count; ++k) {
+      Vec3 sum = Vec3::Zero();
+      for (Index e = stencil.offset[c]; e < stencil.offset[c + 1]; ++e)
+        sum += (inputs.entry_state[e][k] - inputs.cell_w[c][k]) * stencil.to_face[e];
+      interface_gradient_[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)] = inverse * sum;
+    }
+  }
+}
+
+void SlidingMotion::evaluate_piece_fluxes(const InterfaceFluxInputs& inputs) {
+  const std::vector<OverlapPiece>& pieces = sliding_.pieces();
+  const Index piece_count = static_cast<Index>(pieces.size());
+  const ResidualOptions& options = inputs.options;
+  const std::span<const Primitive> w = inputs.cell_w;
+  const std::span<const Vec3> grid_velocity_of_face = inputs.grid_velocity;
+  const double inverse_dt = options.physical_time_step > 0.0 ? 1.0 / options.physical_time_step : 0.0;
+  auto state_at = [&](Index cell, const Vec3& x) {
+    Primitive state = w[cell];
+    if (!options.second_order) return state;
+    const auto& gradient = interface_gradient_[static_cast<std::size_t>(interface_cell_slot_[cell])];
+    const Vec3 d = x - mesh_.cell_centroid[cell];
+    for (int k = 0; k < variable_count; ++k) state[k] += gradient[k].dot(d);
+    return state;
+  };
+#pragma omp parallel for schedule(static)
+  for (Index k = 0; k < piece_count; ++k) {
+    const OverlapPiece& p = pieces[k];
+    const double area = p.area_vector.norm();
+    if (!(area > 0.0)) {
+      pieces_.flux[k] = Conserved{};
+      pieces_.wave_area[k] = 0.0;
+      continue;
+    }
+    const Vec3 n = p.area_vector / area;
+    const double grid_speed = p.grid_flux / area;
+    Primitive left = state_at(p.cell_a, p.centroid);
+    Primitive right;
+    if (p.cell_b >= 0) {
+      right = state_at(p.cell_b, p.centroid);
+      if (!(left[0] > 0.0 && left[4] > 0.0 && right[0] > 0.0 && right[4] > 0.0)) {
+        left = w[p.cell_a];
+        right = w[p.cell_b];
+      }
+    } else {
+      if (!(left[0] > 0.0 && left[4] > 0.0)) left = w[p.cell_a];
+      right = slip_wall_ghost(left, n, grid_speed);
+    }
+    // The relative Mach number of the low-Mach fix with the mean x_dot of the two sides (a rotor
+    // zone's side moves tangentially, the other does not).
+    const Vec3 grid_velocity = p.face_b >= 0
+                                   ? Vec3(0.5 * (grid_velocity_of_face[p.face_a] + grid_velocity_of_face[p.face_b]))
+                                   : grid_velocity_of_face[p.face_a];
+    const double volume = p.cell_b >= 0 ? std::min(mesh_.cell_volume[p.cell_a], mesh_.cell_volume[p.cell_b])
+                                        : mesh_.cell_volume[p.cell_a];
+    const RoeOptions roe{options.entropy_fix, options.low_mach_fix, std::cbrt(volume) * inverse_dt};
+    const RiemannFlux result = roe_flux(left, right, n, area, grid_speed, roe, grid_velocity);
+    pieces_.flux[k] = result.flux;
+    pieces_.wave_area[k] = result.max_wave_speed * area;
+  }
+}
+
+std::size_t SlidingMotion::bytes_allocated() const {
+  return MeshMotion::bytes_allocated() + bytes_of(unrotated_to_face_) + bytes_of(unrotated_weight_) +
+         bytes_of(interface_faces_) + bytes_of(interface_slot_of_face_) + bytes_of(across_offset_) +
+         bytes_of(across_cell_) + bytes_of(across_weight_) + bytes_of(interface_cells_) +
+         bytes_of(interface_cell_slot_) + bytes_of(interface_gradient_);
+}
+
+}  // namespace cfd
