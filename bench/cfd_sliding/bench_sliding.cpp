@@ -16,6 +16,7 @@
 #include "cfd/sliding_interface.hpp"
 #include "cfd/solver.hpp"
 #include "geometry/vehicle_geometry.hpp"
+#include "geometry/zone_manifest.hpp"
 #include "flight/vehicle.hpp"
 
 #include <omp.h>
@@ -38,6 +39,7 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 struct Setup {
   cfd::Mesh mesh;
   std::vector<cfd::RotatingZone> zones;
+  std::vector<cfd::InterfacePair> pairs;  // coaxial pairs' common planes
 };
 
 // The vehicle's zone files; each rotor turns by about 0.05 rad per unit time, alternating
@@ -47,7 +49,8 @@ Setup vehicle_setup(const std::string& dir, const std::string& vehicle_path, con
   const cfd::MeshPreset preset = cfd::mesh_preset(preset_name);
   std::vector<std::string> paths;
   for (const std::string& zone : cfd::zone_names(vehicle)) paths.push_back(dir + "/" + zone + ".msh");
-  Setup setup{cfd::read_zone_files(paths, cfd::vehicle_patch_kinds(vehicle)), {}};
+  Setup setup{cfd::read_zone_files(paths, cfd::vehicle_patch_kinds(vehicle)), {},
+              cfd::interface_pairs(cfd::vehicle_patches(vehicle))};
   const std::vector<cfd::RotorZone> rotors = cfd::rotor_zones(vehicle, preset.geometry);
   for (std::size_t i = 0; i < rotors.size(); ++i)
     setup.zones.push_back({"rotor_" + std::to_string(i), rotors[i].hub_m, rotors[i].axis, 0.05 + 0.01 * static_cast<double>(i),
@@ -64,7 +67,8 @@ Setup rotor_box_setup() {
   return {cfd::build_mesh(elements),
           {{"rotor_0", cfd::Vec3(-0.4, 0, 0), cfd::Vec3::UnitZ(), 2.0, cfd::RotationSense::counter_clockwise},
            {"rotor_1", cfd::Vec3(-0.4, 0, 0), cfd::Vec3::UnitZ(), 3.0, cfd::RotationSense::clockwise},
-           {"rotor_2", cfd::Vec3(0.45, 0, 0.1), cfd::Vec3::UnitY(), 2.5, cfd::RotationSense::counter_clockwise}}};
+           {"rotor_2", cfd::Vec3(0.45, 0, 0.1), cfd::Vec3::UnitY(), 2.5, cfd::RotationSense::counter_clockwise}},
+          {}};  // the common disc of rotor_0 and rotor_1 is one patch with both sides
 }
 
 }  // namespace
@@ -77,7 +81,7 @@ int main(int argc, char** argv) {
     Setup setup = argc > 2 ? vehicle_setup(argv[1], argv[2], argc > 3 ? argv[3] : "coarse") : rotor_box_setup();
     const double load_seconds = seconds_since(load_start);
     const std::size_t rotor_count = setup.zones.size();
-    cfd::SlidingMesh sliding(std::move(setup.mesh), std::move(setup.zones));
+    cfd::SlidingMesh sliding(std::move(setup.mesh), std::move(setup.zones), setup.pairs);
     cfd::SolverConfig config;
     cfd::Solver solver(sliding, config);
     std::size_t interface_faces = 0;

@@ -29,13 +29,16 @@ const std::vector<std::string> interface_names{"interface_rotor_0", "interface_r
 
 // Every meshing names its sizes: Gmsh keeps parser numbers from one session to the next in a
 // process, so a default in the .geo would take the last test's value.
-Mesh rotor_box(BoundaryKind outer, double h = 0.3, double hr = 0.15) {
+MeshElements rotor_box_elements(BoundaryKind outer, double h = 0.3, double hr = 0.15) {
   PatchKinds kinds{{"outer", outer}};
   for (const std::string& name : interface_names) kinds[name] = BoundaryKind::interface;
   MeshElements elements = mesh_geo_file(CFD_SLIDING_TEST_DIR "/rotor_zones.geo", {{"h", h}, {"hr", hr}}, kinds);
   separate_zones_at_interfaces(elements);
-  return build_mesh(elements);
+  return elements;
 }
+
+Mesh rotor_box(BoundaryKind outer, double h = 0.3, double hr = 0.15) { return build_mesh(rotor_box_elements(outer, h, hr)); }
+
 
 // Speeds [rad per time unit]: tip speeds 0.6 to 0.9 c at these radii.
 std::vector<RotatingZone> spinning_zones(double scale = 1.0) {
@@ -144,6 +147,13 @@ MeshElements zone_part(const MeshElements& whole, Index zone) {
     if (mine) part.add_boundary_face(nodes, whole.boundary_face_patch[b]);
   }
   return part;
+}
+
+// Each zone on its own, as the mesh tool writes one file per zone.
+std::vector<MeshElements> zone_parts(const MeshElements& whole) {
+  std::vector<MeshElements> parts;
+  for (Index zone = 0; zone < static_cast<Index>(whole.zone_names.size()); ++zone) parts.push_back(zone_part(whole, zone));
+  return parts;
 }
 
 // The mesh tool's situation: each zone meshed on its own, so the two sides of every interface
@@ -454,13 +464,8 @@ TEST(SlidingMesh, OverlapPiecesTileEveryInterfaceFaceAtSeveralAngles) {
 // The zone files of the mesh tool joined into one mesh: the same cells and interfaces as the
 // mesh split in code.
 TEST(SlidingMesh, ZoneFilesJoinIntoOneMultiZoneMesh) {
-  PatchKinds kinds{{"outer", BoundaryKind::far_field}};
-  for (const std::string& name : interface_names) kinds[name] = BoundaryKind::interface;
-  MeshElements whole = mesh_geo_file(CFD_SLIDING_TEST_DIR "/rotor_zones.geo", {{"h", 0.3}, {"hr", 0.15}}, kinds);
-  separate_zones_at_interfaces(whole);
-  std::vector<MeshElements> parts;
-  for (Index zone = 0; zone < static_cast<Index>(whole.zone_names.size()); ++zone) parts.push_back(zone_part(whole, zone));
-  const Mesh joined = build_mesh(join_zone_elements(parts));
+  const MeshElements whole = rotor_box_elements(BoundaryKind::far_field);
+  const Mesh joined = build_mesh(join_zone_elements(zone_parts(whole)));
   const Mesh reference = build_mesh(whole);
   EXPECT_EQ(joined.cell_count(), reference.cell_count());
   EXPECT_EQ(joined.face_count(), reference.face_count());
@@ -470,6 +475,29 @@ TEST(SlidingMesh, ZoneFilesJoinIntoOneMultiZoneMesh) {
   EXPECT_EQ(sliding.diagnostics().pieces, 0u);  // nothing computed before the first update
   std::vector<double> speed(static_cast<std::size_t>(joined.face_count()));
   sliding.update_interfaces(Vec3::Zero(), Vec3::Zero(), speed);
+  EXPECT_LT(sliding.diagnostics().closure_defect, 1e-12);
+}
+
+// A coaxial pair's common disc as flight_mesh writes it: one patch per zone file, each side
+// under its own name. Without the pair the one-sided patches are refused; with the InterfacePair
+// (what the zone manifest says) they are one interface and every face closes.
+TEST(SlidingMesh, OneSidedInterfacePatchesAreOneInterfaceOnlyWhenAPairNamesThem) {
+  std::vector<MeshElements> parts = zone_parts(rotor_box_elements(BoundaryKind::far_field));
+  bool renamed = false;
+  for (MeshElements& part : parts)
+    if (part.zone_names.at(0) == "rotor_1")
+      for (PatchSpec& patch : part.patches)
+        if (patch.name == "interface_rotor_0_rotor_1") {
+          patch.name = "interface_rotor_1_rotor_0";
+          renamed = true;
+        }
+  ASSERT_TRUE(renamed);
+  const Mesh joined = build_mesh(join_zone_elements(parts));
+  EXPECT_THROW(SlidingMesh(joined, spinning_zones()), std::invalid_argument);
+  SlidingMesh sliding(joined, spinning_zones(), {{"interface_rotor_0_rotor_1", "interface_rotor_1_rotor_0"}});
+  std::vector<double> speed(static_cast<std::size_t>(joined.face_count()));
+  sliding.update_interfaces(Vec3::Zero(), Vec3::Zero(), speed);
+  EXPECT_GT(sliding.diagnostics().pieces, 0u);
   EXPECT_LT(sliding.diagnostics().closure_defect, 1e-12);
 }
 

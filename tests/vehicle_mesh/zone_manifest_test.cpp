@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -35,6 +36,26 @@ TEST(ZoneManifest, PatchNamesComeFromTheirRoleAndRotorAndTheLoadsFollowTheRole) 
   EXPECT_EQ(boundary_kind(PatchRole::interface), BoundaryKind::interface);
   EXPECT_EQ(boundary_kind(PatchRole::hub), BoundaryKind::slip_wall);
   EXPECT_EQ(boundary_kind(PatchRole::farfield), BoundaryKind::far_field);
+}
+
+// The two sides of a common plane are paired from the patches' roles, rotors and partners (what
+// SlidingMesh is given), once per pair of rotors and each side with its mirror.
+TEST(ZoneManifest, InterfacePairsJoinEachRotorsPlaneTowardsItsPartnerWithThePartnersTowardsIt) {
+  const flight::Vehicle vehicle = flight::load_vehicle(sd03);
+  const ZoneManifest manifest = make_zone_manifest(vehicle, sd03, mesh_preset("coarse"));
+  const std::vector<InterfacePair> pairs = manifest.interface_pairs();
+  const int n = static_cast<int>(vehicle.rotors.size());
+  EXPECT_EQ(pairs.size(), static_cast<std::size_t>(n * (n - 1) / 2));
+  for (const InterfacePair& pair : pairs) {
+    const ZonePatch a = manifest.patch(pair.side_a), b = manifest.patch(pair.side_b);
+    EXPECT_EQ(a.role, PatchRole::interface);
+    EXPECT_EQ(b.role, PatchRole::interface);
+    EXPECT_LT(a.rotor, a.partner) << pair.side_a;
+    EXPECT_EQ(b.rotor, a.partner) << pair.side_b;
+    EXPECT_EQ(b.partner, a.rotor) << pair.side_b;
+  }
+  EXPECT_NE(std::find(pairs.begin(), pairs.end(), InterfacePair{"interface_rotor_0_rotor_1", "interface_rotor_1_rotor_0"}),
+            pairs.end());
 }
 
 TEST(ZoneManifest, Sd03ManifestReadsBackAsWrittenWithEveryRotorZoneInPlace) {

@@ -4,6 +4,7 @@
 
 #include "preset_json.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -97,6 +98,20 @@ std::map<std::string, ZonePatch> vehicle_patches(const flight::Vehicle& vehicle)
   return by_name;
 }
 
+std::vector<InterfacePair> interface_pairs(const std::map<std::string, ZonePatch>& patches) {
+  std::vector<InterfacePair> pairs;
+  for (const auto& [name, p] : patches) {
+    if (p.role != PatchRole::interface || p.partner < 0 || p.rotor > p.partner) continue;
+    const ZonePatch other{PatchRole::interface, p.partner, p.rotor};
+    const auto found = std::find_if(patches.begin(), patches.end(), [&](const auto& entry) { return entry.second == other; });
+    if (found == patches.end())
+      throw std::invalid_argument("interface patch '" + name + "': no patch of rotor " + std::to_string(p.partner) +
+                                  " towards rotor " + std::to_string(p.rotor) + " (its other side)");
+    pairs.push_back({name, found->first});
+  }
+  return pairs;
+}
+
 PatchKinds ZoneManifest::patch_kinds() const {
   PatchKinds kinds;
   for (const auto& [name, p] : patches) kinds[name] = boundary_kind(p.role);
@@ -180,6 +195,11 @@ ZoneManifest read_zone_manifest(const std::string& path) {
     if (patch_name(p) != name) node.fail("name", "expected \"" + patch_name(p) + "\" for this role and rotor");
     m.patches.emplace(name, p);
     node.finish();
+  }
+  try {
+    interface_pairs(m.patches);  // every common plane has both sides
+  } catch (const std::invalid_argument& e) {
+    throw flight::ConfigError(path + ": patches: " + e.what());
   }
   root.finish();
   return m;

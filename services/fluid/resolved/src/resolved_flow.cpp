@@ -47,7 +47,7 @@ struct ResolvedFlow::Parts {
       : vehicle(v),
         manifest(read_mesh_manifest(options.mesh_dir, v)),
         sliding(read_vehicle_mesh(options.mesh_dir, manifest, scales.length_m),
-                rotating_zones(v, manifest, scales.length_m)),
+                rotating_zones(v, manifest, scales.length_m), manifest.interface_pairs()),
         solver(sliding, solver_config(options)),
         walls(wall_patches(sliding.mesh(), manifest)),
         rotors(rotor_axes(v, sliding, scales)) {}

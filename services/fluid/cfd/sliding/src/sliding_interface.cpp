@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -88,53 +89,58 @@ Vec3 lift_to_surface(const SurfaceOfRevolution& s, const Vec2& point) {
 }
 
 
-// The interfaces of a mesh: each interface patch whose faces lie in two zones is one; two
-// patches whose faces lie in one zone each are one interface when each one's name ends with
-// "_" and the other's zone name (flight_mesh names the common disc of a coaxial pair
-// interface_rotor_i_rotor_j in rotor_i's file and interface_rotor_j_rotor_i in rotor_j's).
+// The interfaces of a mesh: each interface patch whose faces lie in two zones is one, and so is
+// each of the given pairs of patches whose faces lie in one zone each (one zone file's side and
+// the other's, geometry/zone_manifest.hpp: interface_pairs). Pairs of patches that the mesh
+// does not have are skipped (a manifest lists every pair its vehicle could have).
 struct Interface {
   std::string name;
   std::vector<Index> zones;  // the two sides' zones
   std::vector<Index> faces;
 };
 
-bool ends_with(const std::string& text, const std::string& end) {
-  return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
+Interface interface_of_patch(const Patch& patch, const std::vector<Index>& face_zone) {
+  Interface interface{patch.name, {}, {}};
+  for (Index f = patch.first_face; f < patch.first_face + patch.face_count; ++f) {
+    interface.faces.push_back(f);
+    const Index zone = face_zone[static_cast<std::size_t>(f)];
+    if (std::find(interface.zones.begin(), interface.zones.end(), zone) == interface.zones.end()) interface.zones.push_back(zone);
+  }
+  if (interface.zones.size() > 2)
+    throw std::invalid_argument("interface patch '" + patch.name + "': its faces belong to " +
+                                std::to_string(interface.zones.size()) + " zones, at most 2 expected (one per side)");
+  return interface;
 }
 
-std::vector<Interface> pair_interface_patches(const Mesh& mesh, const std::vector<Index>& face_zone) {
-  std::vector<Interface> complete, one_sided;
+std::vector<Interface> pair_interface_patches(const Mesh& mesh, const std::vector<Index>& face_zone,
+                                              const std::vector<InterfacePair>& pairs) {
+  std::vector<Interface> complete;
+  std::map<std::string, Interface> one_sided;
   for (const Patch& patch : mesh.patches) {
     if (patch.kind != BoundaryKind::interface || patch.face_count == 0) continue;
-    Interface interface{patch.name, {}, {}};
-    for (Index f = patch.first_face; f < patch.first_face + patch.face_count; ++f) {
-      interface.faces.push_back(f);
-      const Index zone = face_zone[static_cast<std::size_t>(f)];
-      if (std::find(interface.zones.begin(), interface.zones.end(), zone) == interface.zones.end()) interface.zones.push_back(zone);
-    }
-    if (interface.zones.size() > 2)
-      throw std::invalid_argument("interface patch '" + patch.name + "': its faces belong to " +
-                                  std::to_string(interface.zones.size()) + " zones, at most 2 expected (one per side)");
-    (interface.zones.size() == 2 ? complete : one_sided).push_back(std::move(interface));
+    Interface interface = interface_of_patch(patch, face_zone);
+    if (interface.zones.size() == 2) complete.push_back(std::move(interface));
+    else one_sided.emplace(patch.name, std::move(interface));
   }
-  std::vector<char> paired(one_sided.size(), 0);
-  for (std::size_t i = 0; i < one_sided.size(); ++i) {
-    if (paired[i]) continue;
-    for (std::size_t j = i + 1; j < one_sided.size() && !paired[i]; ++j) {
-      if (paired[j] || one_sided[j].zones[0] == one_sided[i].zones[0]) continue;
-      const std::string& zone_i = mesh.zones[static_cast<std::size_t>(one_sided[i].zones[0])].name;
-      const std::string& zone_j = mesh.zones[static_cast<std::size_t>(one_sided[j].zones[0])].name;
-      if (!ends_with(one_sided[i].name, "_" + zone_j) || !ends_with(one_sided[j].name, "_" + zone_i)) continue;
-      Interface joined{one_sided[i].name + " + " + one_sided[j].name, {one_sided[i].zones[0], one_sided[j].zones[0]},
-                       one_sided[i].faces};
-      joined.faces.insert(joined.faces.end(), one_sided[j].faces.begin(), one_sided[j].faces.end());
-      complete.push_back(std::move(joined));
-      paired[i] = paired[j] = 1;
-    }
-    if (!paired[i])
-      throw std::invalid_argument("interface patch '" + one_sided[i].name +
-                                  "': all its faces are in one zone and no other interface patch is its other side");
+  for (const InterfacePair& pair : pairs) {
+    const auto a = one_sided.find(pair.side_a), b = one_sided.find(pair.side_b);
+    if (a == one_sided.end() && b == one_sided.end()) continue;
+    if (a == one_sided.end() || b == one_sided.end())
+      throw std::invalid_argument("interface patch '" + (a == one_sided.end() ? b : a)->first + "': its other side '" +
+                                  (a == one_sided.end() ? pair.side_a : pair.side_b) +
+                                  "' is not a one-sided interface patch of the mesh");
+    if (a->second.zones[0] == b->second.zones[0])
+      throw std::invalid_argument("interface patches '" + pair.side_a + "' and '" + pair.side_b + "': both in zone '" +
+                                  mesh.zones[static_cast<std::size_t>(a->second.zones[0])].name + "'");
+    Interface joined{pair.side_a + " + " + pair.side_b, {a->second.zones[0], b->second.zones[0]}, a->second.faces};
+    joined.faces.insert(joined.faces.end(), b->second.faces.begin(), b->second.faces.end());
+    complete.push_back(std::move(joined));
+    one_sided.erase(a);
+    one_sided.erase(b);
   }
+  if (!one_sided.empty())
+    throw std::invalid_argument("interface patch '" + one_sided.begin()->first +
+                                "': all its faces are in one zone and no interface pair names its other side");
   return complete;
 }
 
@@ -197,7 +203,7 @@ std::vector<SurfaceOfRevolution> surfaces_of(const Mesh& mesh, const Interface& 
 
 SlidingMesh::~SlidingMesh() = default;
 
-SlidingMesh::SlidingMesh(Mesh mesh, std::vector<RotatingZone> zones)
+SlidingMesh::SlidingMesh(Mesh mesh, std::vector<RotatingZone> zones, const std::vector<InterfacePair>& pairs)
     : mesh_(std::move(mesh)), zones_(std::move(zones)), surfaces_(std::make_unique<Surfaces>()) {
   assign_zones();
   std::vector<Vec3> axis_points, axes;
@@ -209,7 +215,7 @@ SlidingMesh::SlidingMesh(Mesh mesh, std::vector<RotatingZone> zones)
   // The interfaces: sides by zone, surfaces of revolution by the nodes' axial positions.
   Surfaces& s = *surfaces_;
   s.interface_face.assign(static_cast<std::size_t>(mesh_.face_count()), 0);
-  for (const Interface& interface : pair_interface_patches(mesh_, s.face_zone)) {
+  for (const Interface& interface : pair_interface_patches(mesh_, s.face_zone, pairs)) {
     const std::vector<Index>& side_zone = interface.zones;
     const int rotating_side = s.zone_rotating[side_zone[0]] >= 0 ? 0 : 1;
     const Index rotating_zone_of_side = side_zone[static_cast<std::size_t>(rotating_side)];

@@ -50,6 +50,10 @@ int load_component(const ZonePatch& patch);
 
 // Every patch the vehicle's zone meshes may hold, by name.
 std::map<std::string, ZonePatch> vehicle_patches(const flight::Vehicle& vehicle);
+// The two sides of every common plane of a coaxial pair among these patches: the interface
+// patch of rotor i towards partner j with that of j towards i (i < j), from their roles, rotors
+// and partners.
+std::vector<InterfacePair> interface_pairs(const std::map<std::string, ZonePatch>& patches);
 
 // A zone mesh folder: flight_mesh --output DIR writes DIR/<zone>.msh and DIR/zones.json.
 struct ZoneManifest {
@@ -63,6 +67,7 @@ struct ZoneManifest {
   std::map<std::string, ZonePatch> patches;
 
   PatchKinds patch_kinds() const;
+  std::vector<InterfacePair> interface_pairs() const { return cfd::interface_pairs(patches); }
   // The patch of a mesh's patch name; throws std::invalid_argument naming it if unknown.
   const ZonePatch& patch(const std::string& name) const;
 };

@@ -33,6 +33,16 @@ struct Patch {
   Index face_count = 0;
 };
 
+// Two one-sided interface patches that are the two sides of one sliding interface (each zone
+// file holds its own side, e.g. of a coaxial pair's common plane), by their patch names. Made
+// where the meshes are made (geometry/zone_manifest.hpp: interface_pairs) and handed to
+// SlidingMesh: the pairing is said, never read from the names.
+struct InterfacePair {
+  std::string side_a, side_b;
+
+  bool operator==(const InterfacePair&) const = default;
+};
+
 // A contiguous range of cells from one Gmsh physical volume (a rotor zone, the fuselage zone).
 struct Zone {
   std::string name;

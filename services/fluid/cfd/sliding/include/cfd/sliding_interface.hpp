@@ -18,7 +18,7 @@
 //   Mesh mesh = read_zone_files({"fuselage_zone.msh", "rotor_0.msh", ...}, manifest.patch_kinds());
 //   // one RotatingZone per rotor, placed as the manifest says (resolved/vehicle_zones.hpp):
 //   //   {"rotor_<i>", zone.hub_m, zone.axis, |omega_i|, sense}
-//   SlidingMesh sliding(std::move(mesh), zones);
+//   SlidingMesh sliding(std::move(mesh), zones, manifest.interface_pairs());
 //   Solver solver(sliding, config);         // refers to sliding.mesh(); `sliding` must outlive it
 //   solver.set_zone_angular_speeds(w);      // any time, e.g. the commanded rotor speeds [rad per time unit]
 //   solver.set_rigid_motion(V, omega);      // the whole domain's motion, as for a single zone
@@ -40,9 +40,10 @@
 //
 // Interfaces. A patch of BoundaryKind::interface holds the faces of both of its sides (a patch
 // name like interface_rotor_0 appears in both zone files; the side of a face is the zone of its
-// cell), or one side only: two one-sided patches are the two sides of one interface when each
-// one's name ends with "_" and the other's zone name (interface_rotor_0_rotor_1 in rotor_0 and
-// interface_rotor_1_rotor_0 in rotor_1, as flight_mesh names a coaxial pair's common disc). Each interface is split into its surfaces of revolution about the rotating
+// cell), or one side only: two one-sided patches are the two sides of one interface when an
+// InterfacePair given to the constructor names them (flight_mesh meshes a coaxial pair's common
+// disc in both rotors' files, and its zones.json says which patches face each other:
+// ZoneManifest::interface_pairs). Each interface is split into its surfaces of revolution about the rotating
 // zone's axis: planar discs or annuli (all nodes of a face at one axial position) and one
 // cylinder (the other faces). The faces of the two sides are mapped onto the common surface,
 // (u, v) in the plane for a disc, (R theta, axial) for the cylinder, clipped against each
@@ -143,8 +144,10 @@ class SlidingMesh {
  public:
   // Takes the mesh (its interface patches hold both sides' faces, one zone per side) and the
   // rotating zones. Every interface must have a rotating zone on at least one side; it gives
-  // the axis that the interface's surfaces are surfaces of revolution of.
-  SlidingMesh(Mesh mesh, std::vector<RotatingZone> zones);
+  // the axis that the interface's surfaces are surfaces of revolution of. An interface patch
+  // with faces in one zone only must be one side of a pair (its zone file's side; the manifest
+  // of the meshes says which, ZoneManifest::interface_pairs).
+  SlidingMesh(Mesh mesh, std::vector<RotatingZone> zones, const std::vector<InterfacePair>& pairs = {});
   ~SlidingMesh();
   SlidingMesh(const SlidingMesh&) = delete;
   SlidingMesh& operator=(const SlidingMesh&) = delete;
