@@ -47,7 +47,8 @@
 # held for --spin-up seconds (default 1.0) while the rotors spin up to the hover speed;
 # --snapshot-every writes field snapshots (VTU/PVD) into OUT/snapshots. The autopilot designs
 # its gains on --rotor-plant (default vehicles/sd03_propeller_rig_coarse.json: K_T, K_A and the
-# hover speed that fluid_rig measured on the coarse mesh; "bemt": the bemt model's), and the
+# hover speed that fluid_rig measured on the coarse mesh; "bemt": the bemt model's, which
+# bemt_plant writes to OUT/rotor_plant_bemt.json before the flight), and the
 # fluid spins up to that hover speed. Its default scenario is scenarios/turn_pitch25.json (the
 # paper's turn with the pitch limited to 25 deg instead of 15: on the coarse mesh the airframe's
 # drag keeps the vehicle too slow at 15 deg to begin the turn in time). After the flight the
@@ -190,6 +191,17 @@ if [[ $external == 1 && ( $resume == 1 || $supervise == 1 ) ]]; then
   exit 2
 fi
 if [[ $setup == 1 ]]; then "$here/deploy/setup.sh" --quiet; fi
+
+# The bemt model's rotor plant, when no rig file is given: written here as a file (bemt_plant),
+# so that the autopilot's gain design reads a file either way and links no fidelity.
+if [[ -z "$rotor_plant" ]]; then
+  plant_out="${out:-$here/flights/$(basename "$scenario" .json)-$fidelity}"
+  mkdir -p "$plant_out"
+  rotor_plant="$(cd "$plant_out" && pwd)/rotor_plant_bemt.json"
+  "$build/services/fluid/bemt/bemt_plant" --vehicle "$here/vehicles/sd03.json" --scenario "$scenario" \
+      --out "$rotor_plant" > /dev/null \
+    || { echo "flight.sh: bemt_plant could not make the bemt rotor plant (see above); nothing was started" >&2; exit 2; }
+fi
 
 # What every service is given (the domain comes later).
 config_flags=(--scenario "$scenario" --fidelity "$fidelity")

@@ -1,5 +1,6 @@
-// The rig's plant file (flight/rotor_plant.hpp): K_T and K_A as measured, the hover speed on the
-// line of slope K_T through the runs' mean point, and clear refusals.
+// The plant files (flight/rotor_plant.hpp): the rig's, K_T and K_A as measured, the hover speed
+// on the line of slope K_T through the runs' mean point; a model's, read back to the bit; and
+// clear refusals.
 #include "flight/rotor_plant.hpp"
 
 #include "config_error_expectation.hpp"
@@ -26,7 +27,7 @@ const char* two_runs = R"({"K_T_N_s_per_rad": 2.0, "K_A_N_m_s_per_rad": 0.5, "me
 TEST(RotorPlant, HoverSpeedLiesOnTheMeasuredSlopeThroughTheRunsMeanPoint) {
   const std::string path = write_file("rotor_plant_two_runs.json", two_runs);
   // 4 rotors carrying 520 N need 130 N each: mean point (110 rad/s, 120 N), +10 N / 2 N s/rad.
-  const flight::RotorPlant plant = flight::load_rotor_plant(path, 520.0, 4);
+  const flight::RotorPlant plant = flight::load_rotor_plant(path, 520.0, 4, 1.225);
   EXPECT_DOUBLE_EQ(plant.thrust_per_speed_N_per_rad_s, 2.0);
   EXPECT_DOUBLE_EQ(plant.torque_per_speed_Nm_per_rad_s, 0.5);
   EXPECT_DOUBLE_EQ(plant.hover_speed_rad_s, 115.0);
@@ -37,7 +38,7 @@ TEST(RotorPlant, TheShippedCoarseRigGivesTheSd03HoverSpeed) {
   // K_T 3.645 N s/rad; 400 kg at 9.80665 m/s^2 on eight rotors is 490.33 N each.
   const flight::RotorPlant plant =
       flight::load_rotor_plant(std::string(FLIGHT_SOURCE_DIR) + "/vehicles/sd03_propeller_rig_coarse.json",
-                               400.0 * 9.80665, 8);
+                               400.0 * 9.80665, 8, 1.225);
   const double expected = 210.0 + (400.0 * 9.80665 / 8.0 - 0.5 * (373.5949818 + 519.3986911)) / 3.6450927;
   EXPECT_NEAR(plant.hover_speed_rad_s, expected, 1e-5);
   EXPECT_NEAR(plant.hover_speed_rad_s, 222.0, 0.05);
@@ -45,12 +46,29 @@ TEST(RotorPlant, TheShippedCoarseRigGivesTheSd03HoverSpeed) {
 
 TEST(RotorPlant, RefusesMissingCoefficientsAndAHoverFarOutsideTheRunsNamingFileAndKey) {
   const std::string missing = write_file("rotor_plant_missing.json", R"({"K_A_N_m_s_per_rad": 0.5, "runs": []})");
-  flight_test::expect_config_error([&] { flight::load_rotor_plant(missing, 520.0, 4); },
+  flight_test::expect_config_error([&] { flight::load_rotor_plant(missing, 520.0, 4, 1.225); },
                                    {"rotor_plant_missing.json", "K_T_N_s_per_rad"});
   const std::string path = write_file("rotor_plant_far.json", two_runs);
   // 400 N per rotor would need 250 rad/s, far beyond the runs at 100 and 120 rad/s.
-  flight_test::expect_config_error([&] { flight::load_rotor_plant(path, 1600.0, 4); },
+  flight_test::expect_config_error([&] { flight::load_rotor_plant(path, 1600.0, 4, 1.225); },
                                    {"rotor_plant_far.json", "runs", "250", "100", "120"});
+}
+
+// A model file (bemt_plant's) gives back the plant written, to the bit, for the weight and air
+// it was trimmed for, and refuses another weight or air density naming the key.
+TEST(RotorPlant, ModelFileReadsBackTheWrittenPlantBitForBitAndRefusesAnotherWeightOrAir) {
+  const std::string path = (std::filesystem::temp_directory_path() / "rotor_plant_model.json").string();
+  const flight::RotorPlant written{3.0 + 1.0 / 3.0, 0.1 + 1e-17, 221.987654321987654};
+  const double weight_N = 400.0 * 9.80665, density = 1.225;
+  flight::write_model_plant(path, written, weight_N, density, "from a test");
+  const flight::RotorPlant read = flight::load_rotor_plant(path, weight_N, 8, density);
+  EXPECT_EQ(read.thrust_per_speed_N_per_rad_s, written.thrust_per_speed_N_per_rad_s);
+  EXPECT_EQ(read.torque_per_speed_Nm_per_rad_s, written.torque_per_speed_Nm_per_rad_s);
+  EXPECT_EQ(read.hover_speed_rad_s, written.hover_speed_rad_s);
+  flight_test::expect_config_error([&] { flight::load_rotor_plant(path, 1.01 * weight_N, 8, density); },
+                                   {"rotor_plant_model.json", "hover.weight_N", "bemt_plant"});
+  flight_test::expect_config_error([&] { flight::load_rotor_plant(path, weight_N, 8, 1.0); },
+                                   {"rotor_plant_model.json", "hover.air_density_kg_m3"});
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include "dynamics_service.hpp"
 #include "monitor/monitor.hpp"
 #include "fluid_service.hpp"
+#include "flight/rotor_plant.hpp"
+#include "flight/scenario.hpp"
 
 #include <gtest/gtest.h>
 
@@ -25,6 +27,14 @@ service::ServiceOptions options(int domain, const std::string& scenario, double 
   o.autopilot_path = std::string(FLIGHT_SOURCE_DIR) + "/deploy/autopilot.json";
   o.end_time_s = end_time_s;
   o.observers = 1;
+  // The autopilot's gain design reads the bemt model's plant from a file, as deploy/flight.sh
+  // writes it with bemt_plant.
+  const Vehicle vehicle = load_vehicle(o.vehicle_path);
+  const Scenario flown = load_scenario(o.scenario_path);
+  const double weight_N = vehicle.mass_kg * flown.gravity_m_s2;
+  o.rotor_plant_path = (std::filesystem::temp_directory_path() / ("inproc_bemt_plant_" + scenario)).string();
+  write_model_plant(o.rotor_plant_path, bemt::hover_plant(vehicle, flown.air_density_kg_m3, weight_N), weight_N,
+                    flown.air_density_kg_m3, "bemt model, inproc flight test");
   return o;
 }
 
@@ -38,7 +48,7 @@ TEST(InprocFlight, HoverFlightRunsEveryStepAndHoldsAltitude) {
     return std::async(std::launch::async, body);
   };
   auto dynamics = run_role([&] { auto p = bus::make_participant(o.bus); return dynamics_service::run(o, *p); });
-  auto autopilot = run_role([&] { auto p = bus::make_participant(o.bus); return autopilot_service::run(o, *p, bemt::hover_plant); });
+  auto autopilot = run_role([&] { auto p = bus::make_participant(o.bus); return autopilot_service::run(o, *p); });
   auto fluid = run_role([&] { auto p = bus::make_participant(o.bus); return fluid_service::run(o, *p); });
   auto observer = run_role([&] { auto p = bus::make_participant(o.bus); return monitor::run(m, *p); });
   EXPECT_EQ(dynamics.get(), 2000u);

@@ -13,9 +13,8 @@ namespace flight::autopilot_service {
 
 namespace {
 
-// The autopilot of the flight's files, its gains designed on the rotor plant: the rig file's
-// (--rotor-plant) or the model's.
-autopilot::Autopilot make_autopilot(const service::ServiceOptions& o, const RotorPlantModel& model, bool quiet) {
+// The autopilot of the flight's files, its gains designed on the rotor plant of --rotor-plant.
+autopilot::Autopilot make_autopilot(const service::ServiceOptions& o, bool quiet) {
   const Scenario scenario = load_scenario(o.scenario_path);
   const Vehicle vehicle = load_vehicle(o.vehicle_path);
   const autopilot::AutopilotConfig config = autopilot::load_autopilot_config(o.autopilot_path);
@@ -25,8 +24,8 @@ autopilot::Autopilot make_autopilot(const service::ServiceOptions& o, const Roto
                       std::to_string(vehicle.rotors.size()));
   // K_T, K_A and the hover speed of the paper's SISO models (eqs. 9-12).
   const RotorPlant plant = rotor_plant(o.rotor_plant_path, vehicle, scenario.air_density_kg_m3,
-                                       vehicle.mass_kg * scenario.gravity_m_s2, model);
-  if (!o.rotor_plant_path.empty() && !quiet)
+                                       vehicle.mass_kg * scenario.gravity_m_s2);
+  if (!quiet)
     std::fprintf(stderr, "autopilot: plant from %s: K_T %.3f N s/rad, K_A %.3f N m s/rad, hover %.1f rad/s\n",
                  o.rotor_plant_path.c_str(), plant.thrust_per_speed_N_per_rad_s, plant.torque_per_speed_Nm_per_rad_s,
                  plant.hover_speed_rad_s);
@@ -35,10 +34,10 @@ autopilot::Autopilot make_autopilot(const service::ServiceOptions& o, const Roto
 
 }  // namespace
 
-void check(const service::ServiceOptions& o, const RotorPlantModel& model) { (void)make_autopilot(o, model, true); }
+void check(const service::ServiceOptions& o) { (void)make_autopilot(o, true); }
 
-std::uint64_t run(const service::ServiceOptions& o, bus::Participant& participant, const RotorPlantModel& model) {
-  autopilot::Autopilot pilot = make_autopilot(o, model, false);
+std::uint64_t run(const service::ServiceOptions& o, bus::Participant& participant) {
+  autopilot::Autopilot pilot = make_autopilot(o, false);
 
   bus::StepReader<msg::VehicleState> state_in(participant, "dynamics", o.timeouts);
   bus::StepWriter<msg::RotorCommand> command_out(participant, "autopilot", o.timeouts);

@@ -7,13 +7,13 @@
 
 namespace flight::autopilot_service {
 
-// Flies until the last state. The gains are designed on the rotor plant (flight/rotor_plant.hpp):
-// the rig file of --rotor-plant, else `model`'s (the program passes bemt::hover_plant, so that
-// this library links no fluid fidelity).
-std::uint64_t run(const service::ServiceOptions& options, bus::Participant& participant,
-                  const RotorPlantModel& model);
+// Flies until the last state. The gains are designed on the rotor plant of the --rotor-plant
+// file (flight/rotor_plant.hpp): the rig's (fluid_rig --out) or the bemt model's (bemt_plant
+// --out, which deploy/flight.sh writes at set-up), so that the autopilot links no fidelity.
+// Without the file it refuses, saying how to make one.
+std::uint64_t run(const service::ServiceOptions& options, bus::Participant& participant);
 // What --check reads before a flight: the autopilot file (gains within their ranges), the
 // plant and the gain design (sampling limits), as run() does before it joins.
-void check(const service::ServiceOptions& options, const RotorPlantModel& model);
+void check(const service::ServiceOptions& options);
 
 }  // namespace flight::autopilot_service

@@ -2,11 +2,9 @@
 // eight rotor speeds. See autopilot_service.hpp for its topics.
 #include "autopilot_service.hpp"
 
-#include "bemt/bemt_model.hpp"  // the rotor model of the gain design when no rig file is given
-
 int main(int argc, char** argv) {
   return flight::service::service_main(
       argc, argv, "autopilot", "autopilot service: PID cascade and X8 mixer of the Digital Flight lock-step",
-      [](const auto& options, auto& participant) { flight::autopilot_service::run(options, participant, bemt::hover_plant); },
-      {}, [](const auto& options) { flight::autopilot_service::check(options, bemt::hover_plant); });
+      [](const auto& options, auto& participant) { flight::autopilot_service::run(options, participant); },
+      {}, [](const auto& options) { flight::autopilot_service::check(options); });
 }

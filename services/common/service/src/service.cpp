@@ -204,7 +204,8 @@ int service_main(int argc, char** argv, const std::string& role, const std::stri
       const Scenario scenario = load_scenario(options.scenario_path);
       const Vehicle vehicle = load_vehicle(options.vehicle_path);
       if (!options.rotor_plant_path.empty())
-        (void)load_rotor_plant(options.rotor_plant_path, vehicle.mass_kg * scenario.gravity_m_s2, vehicle.rotors.size());
+        (void)load_rotor_plant(options.rotor_plant_path, vehicle.mass_kg * scenario.gravity_m_s2, vehicle.rotors.size(),
+                               scenario.air_density_kg_m3);
       Checkpoints(options.checkpoint, role);  // its flags' consistency
       if (check) check(options);
     });
