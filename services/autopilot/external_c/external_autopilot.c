@@ -183,41 +183,58 @@ static double parse_double(const char* text, const char* what, double lo, double
   return value;
 }
 
-int main(int argc, char** argv) {
+/* The command line: the DDS domain, the readers of RotorCommand, the plan and its targets. */
+typedef struct {
+  int domain, readers, hover;
+  double bank, target_speed, tolerance; /* [rad], [m/s], [m/s] */
+} options;
+
+/* Exits with status 2, naming the option, on anything it does not know. */
+static options parse_options(int argc, char** argv) {
   const char* domain_env = getenv("FLIGHT_DDS_DOMAIN");
-  int domain = domain_env ? parse_int(domain_env, "FLIGHT_DDS_DOMAIN", 0, 232) : 0;
-  int readers = 3; /* fluid, monitor, recorder */
-  int hover = 0;
-  double bank = 30.0 * PI / 180.0, target_speed = 60.0 / 3.6, tolerance = 2.0 / 3.6;
+  options o = {domain_env ? parse_int(domain_env, "FLIGHT_DDS_DOMAIN", 0, 232) : 0, 3 /* fluid, monitor, recorder */,
+               0, 30.0 * PI / 180.0, 60.0 / 3.6, 2.0 / 3.6};
   for (int i = 1; i < argc; i += 2) {
     if (i + 1 >= argc) {
       fprintf(stderr, "external_autopilot: option %s needs a value\n", argv[i]);
-      return 2;
+      exit(2);
     }
-    if (!strcmp(argv[i], "--domain")) domain = parse_int(argv[i + 1], "--domain", 0, 232);
-    else if (!strcmp(argv[i], "--readers")) readers = parse_int(argv[i + 1], "--readers", 1, 100);
+    if (!strcmp(argv[i], "--domain")) o.domain = parse_int(argv[i + 1], "--domain", 0, 232);
+    else if (!strcmp(argv[i], "--readers")) o.readers = parse_int(argv[i + 1], "--readers", 1, 100);
     else if (!strcmp(argv[i], "--hover-speed")) hover_speed = parse_double(argv[i + 1], "--hover-speed [rad/s]", min_speed, max_speed);
-    else if (!strcmp(argv[i], "--bank-deg")) bank = parse_double(argv[i + 1], "--bank-deg", -89.0, 89.0) * PI / 180.0;
-    else if (!strcmp(argv[i], "--speed-kmh")) target_speed = parse_double(argv[i + 1], "--speed-kmh", 1.0, 300.0) / 3.6;
-    else if (!strcmp(argv[i], "--plan") && !strcmp(argv[i + 1], "hover")) hover = 1;
-    else if (!strcmp(argv[i], "--plan") && !strcmp(argv[i + 1], "turn")) hover = 0;
+    else if (!strcmp(argv[i], "--bank-deg")) o.bank = parse_double(argv[i + 1], "--bank-deg", -89.0, 89.0) * PI / 180.0;
+    else if (!strcmp(argv[i], "--speed-kmh")) o.target_speed = parse_double(argv[i + 1], "--speed-kmh", 1.0, 300.0) / 3.6;
+    else if (!strcmp(argv[i], "--plan") && !strcmp(argv[i + 1], "hover")) o.hover = 1;
+    else if (!strcmp(argv[i], "--plan") && !strcmp(argv[i + 1], "turn")) o.hover = 0;
     else {
       fprintf(stderr, "external_autopilot: unknown option %s %s\n", argv[i], argv[i + 1]);
-      return 2;
+      exit(2);
     }
   }
+  return o;
+}
 
-  /* 1. Signals: from here on, SIGINT and SIGTERM only set a flag that every wait looks at. */
+/* SIGINT and SIGTERM from here on only set a flag that every wait looks at. */
+static void install_signal_handlers(void) {
   struct sigaction action;
   memset(&action, 0, sizeof action);
   action.sa_handler = on_signal;
   sigemptyset(&action.sa_mask);
   if (sigaction(SIGINT, &action, NULL) != 0 || sigaction(SIGTERM, &action, NULL) != 0) {
     perror("external_autopilot: sigaction");
-    return 1;
+    exit(1);
   }
+}
 
-  /* 2. A participant, the three topics and their QoS (the project's step_stream profile). */
+/* What the flight is flown through: the states in, the commands and the stop request out, and
+ * a waitset on new states. */
+typedef struct {
+  dds_entity_t reader, writer, control, waitset;
+} flight_io;
+
+/* The participant (global, for leave()), the three topics and their QoS (the project's
+ * step_stream profile), and the waitset. */
+static flight_io open_flight_io(int domain) {
   participant = dds_create_participant((dds_domainid_t)domain, NULL, NULL);
   check(participant, "dds_create_participant");
   const dds_entity_t state_topic =
@@ -236,140 +253,181 @@ int main(int argc, char** argv) {
   dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
   const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
   dds_qset_data_representation(qos, 1, &xcdr1);
-  const dds_entity_t reader = dds_create_reader(participant, state_topic, qos, NULL);
-  check(reader, "dds_create_reader(VehicleState)");
-  const dds_entity_t writer = dds_create_writer(participant, command_topic, qos, NULL);
-  check(writer, "dds_create_writer(RotorCommand)");
-  const dds_entity_t control = dds_create_writer(participant, control_topic, qos, NULL);
-  check(control, "dds_create_writer(FlightControl)");
+  flight_io io;
+  io.reader = dds_create_reader(participant, state_topic, qos, NULL);
+  check(io.reader, "dds_create_reader(VehicleState)");
+  io.writer = dds_create_writer(participant, command_topic, qos, NULL);
+  check(io.writer, "dds_create_writer(RotorCommand)");
+  io.control = dds_create_writer(participant, control_topic, qos, NULL);
+  check(io.control, "dds_create_writer(FlightControl)");
   dds_delete_qos(qos);
-
-  /* 3. A waitset on new states. */
-  const dds_entity_t waitset = dds_create_waitset(participant);
-  check(waitset, "dds_create_waitset");
-  const dds_entity_t new_state = dds_create_readcondition(reader, DDS_ANY_STATE);
+  io.waitset = dds_create_waitset(participant);
+  check(io.waitset, "dds_create_waitset");
+  const dds_entity_t new_state = dds_create_readcondition(io.reader, DDS_ANY_STATE);
   check(new_state, "dds_create_readcondition");
-  check(dds_waitset_attach(waitset, new_state, 0), "dds_waitset_attach");
-  fprintf(stderr, "external_autopilot: DDS domain %d, plan %s, waiting for the flight\n", domain,
-          hover ? "hover" : "turn");
+  check(dds_waitset_attach(io.waitset, new_state, 0), "dds_waitset_attach");
+  return io;
+}
 
-  /* 4. The cascade's loops from the SISO plants b = d(rate)/d(handling value). */
+/* The cascade: its loops, the plan's targets and what it remembers from step to step. */
+typedef struct {
+  pi_controller roll_rate, pitch_rate, yaw_rate, vertical, forward;
+  double b_vy, attitude_gain, altitude_gain; /* [m/s^2 per rad/s], outer loops [1/s] */
+  double bank, target_speed, tolerance;
+  int phase;   /* 0 accelerate, 1 turn, 2 straight, 3 hold (the IDL's phases) */
+  int started; /* the first state came */
+  double target_altitude, target_yaw, previous_yaw, heading_change, dt, previous_time;
+} cascade;
+
+/* The cascade's loops from the SISO plants b = d(rate)/d(handling value). */
+static cascade design_cascade(const options* o) {
   const double b_roll = ROTORS * arm_m * k_thrust / inertia_roll;
   const double b_pitch = ROTORS * arm_m * k_thrust / inertia_pitch;
   const double b_yaw = ROTORS * k_torque / inertia_yaw;
-  const double b_vy = ROTORS * k_thrust / mass_kg;
-  pi_controller roll_rate = pi_design(b_roll, 10.0, 0.8, 40.0);
-  pi_controller pitch_rate = pi_design(b_pitch, 10.0, 0.8, 40.0);
-  pi_controller yaw_rate = pi_design(b_yaw, 4.0, 0.8, 60.0);
-  pi_controller vertical = pi_design(b_vy, 2.0, 1.0, 80.0);
-  pi_controller forward = pi_design(-GRAVITY, 0.5, 1.0, 15.0 * PI / 180.0); /* pitch -> v: -g/s */
-  const double attitude_gain = 2.5, altitude_gain = 0.8; /* [1/s] outer loops, ~1/4 inner */
-  if (hover) target_speed = 0.0;
+  cascade c;
+  memset(&c, 0, sizeof c);
+  c.b_vy = ROTORS * k_thrust / mass_kg;
+  c.roll_rate = pi_design(b_roll, 10.0, 0.8, 40.0);
+  c.pitch_rate = pi_design(b_pitch, 10.0, 0.8, 40.0);
+  c.yaw_rate = pi_design(b_yaw, 4.0, 0.8, 60.0);
+  c.vertical = pi_design(c.b_vy, 2.0, 1.0, 80.0);
+  c.forward = pi_design(-GRAVITY, 0.5, 1.0, 15.0 * PI / 180.0); /* pitch -> v: -g/s */
+  c.attitude_gain = 2.5, c.altitude_gain = 0.8; /* ~1/4 of the inner loops */
+  c.bank = o->bank;
+  c.target_speed = o->hover ? 0.0 : o->target_speed;
+  c.tolerance = o->tolerance;
+  c.phase = o->hover ? 3 : 0;
+  c.dt = 1e-3;
+  return c;
+}
 
-  int phase = hover ? 3 : 0; /* 0 accelerate, 1 turn, 2 straight, 3 hold (the IDL's phases) */
-  int started = 0; /* the first state came */
-  int flying = 0;  /* the first command was acknowledged by its readers */
-  double target_altitude = 0, target_yaw = 0, previous_yaw = 0, heading_change = 0, dt = 1e-3;
-  double previous_time = 0;
+/* One state's command: plan, attitude and rate loops, mixer. */
+static void fly_cascade(cascade* c, const flight_VehicleState* state, flight_RotorCommand* command) {
+  /* Attitude and speeds from the state. */
+  double roll, pitch, yaw;
+  euler(state->orientation, &roll, &pitch, &yaw);
+  if (!c->started) {
+    c->target_altitude = state->position[1];
+    c->target_yaw = c->previous_yaw = yaw;
+    c->started = 1;
+  } else if (state->time > c->previous_time) {
+    c->dt = state->time - c->previous_time;
+  }
+  c->previous_time = state->time;
+  const double dt = c->dt;
+  const double vx = state->velocity[0], vy = state->velocity[1], vz = state->velocity[2];
+  const double forward_speed = vx * cos(yaw) - vz * sin(yaw);
+  const double horizontal_speed = hypot(vx, vz);
+
+  /* Flight plan (the paper's section 3.3), or hold for a hover. */
+  c->heading_change += wrap(yaw - c->previous_yaw);
+  c->previous_yaw = yaw;
+  if (c->phase == 0 && fabs(forward_speed - c->target_speed) < c->tolerance) {
+    c->phase = 1;
+    c->heading_change = 0;
+  } else if (c->phase == 1 && fabs(c->heading_change) >= PI / 2) {
+    c->phase = 2;
+  }
+  const double target_roll = c->phase == 1 ? c->bank : 0.0;
+
+  /* Coordinated turn: the nose follows the velocity, which turns at -g tan(roll) / v. */
+  const double coordinated = c->phase == 0 || c->phase == 3 ? 0.0 : -GRAVITY * tan(roll) / fmax(horizontal_speed, 5.0);
+  c->target_yaw = wrap(c->target_yaw + coordinated * dt);
+  const double target_pitch = pi_update(&c->forward, c->target_speed - forward_speed, dt);
+
+  /* Target Euler rates, then body rates (w = E(roll, pitch) * Euler rates). */
+  const double roll_dot = c->attitude_gain * (target_roll - roll);
+  const double pitch_dot = c->attitude_gain * (target_pitch - pitch);
+  const double yaw_dot = coordinated + c->attitude_gain * wrap(c->target_yaw - yaw);
+  const double wx = roll_dot + yaw_dot * sin(pitch);
+  const double wy = pitch_dot * sin(roll) + yaw_dot * cos(pitch) * cos(roll);
+  const double wz = pitch_dot * cos(roll) - yaw_dot * cos(pitch) * sin(roll);
+
+  /* Handling values from the rate and vertical-speed loops. */
+  const double aileron = pi_update(&c->roll_rate, wx - state->angular_velocity[0], dt);
+  const double rudder = pi_update(&c->yaw_rate, wy - state->angular_velocity[1], dt);
+  const double elevator = pi_update(&c->pitch_rate, wz - state->angular_velocity[2], dt);
+  const double target_vy = clamp(c->altitude_gain * (c->target_altitude - state->position[1]), -3.0, 3.0);
+  const double tilt = GRAVITY * (1.0 / (cos(roll) * cos(pitch)) - 1.0) / c->b_vy;
+  const double throttle = pi_update(&c->vertical, target_vy - vy, dt) + tilt;
+
+  /* Mixed onto the eight rotors, within the vehicle's speed limits (a speed outside them
+   * stops the flight). */
+  command->step = state->step;
+  command->time = state->time;
+  for (int i = 0; i < ROTORS; ++i)
+    command->rotor_speed[i] = clamp(hover_speed + throttle + roll_sign[i] * aileron +
+                                        pitch_sign[i] * elevator + yaw_sign[i] * rudder,
+                                    min_speed, max_speed);
+}
+
+/* A signal: before the flight flies, leave; in flight, ask once for a clean end (and leave if
+ * the last state does not come within 10 s of it). */
+static void answer_signal(const flight_io* io, int flying, unsigned long long steps, dds_time_t* stop_requested_at) {
+  if (last_signal && (!flying || signal_count > 1))
+    leave_on_signal(flying ? "flying (second signal)" : "waiting for the flight");
+  if (last_signal && !*stop_requested_at) {
+    flight_FlightControl request;
+    memset(&request, 0, sizeof request);
+    snprintf(request.requester, sizeof request.requester, "external_autopilot");
+    snprintf(request.reason, sizeof request.reason, "signal %d", (int)last_signal);
+    check(dds_write(io->control, &request), "dds_write(FlightControl)");
+    fprintf(stderr, "external_autopilot: signal %d after step %llu: asked for a clean end\n", (int)last_signal, steps);
+    *stop_requested_at = dds_time();
+  }
+  if (*stop_requested_at && dds_time() - *stop_requested_at > DDS_SECS(10)) leave_on_signal("waiting for the last state");
+}
+
+/* The next state (1), or a slice of waiting for it (0); leaves when the flight is gone. */
+static int take_state(const flight_io* io, int started, unsigned long long steps, dds_time_t* silent_since,
+                      flight_VehicleState* state) {
+  void* samples[1] = {state};
+  dds_sample_info_t info;
+  const dds_return_t n = dds_take(io->reader, samples, &info, 1, 1);
+  check(n, "dds_take");
+  if (n == 0) {
+    if (flight_gone(io->reader)) {
+      fprintf(stderr, "external_autopilot: the flight is gone (no VehicleState writer) after step %llu\n", steps);
+      leave(3);
+    }
+    if (started && dds_time() - *silent_since > DDS_SECS(60)) {
+      fprintf(stderr, "external_autopilot: no VehicleState for 60 s after step %llu: the flight is gone\n", steps);
+      leave(3);
+    }
+    check(dds_waitset_wait(io->waitset, NULL, 0, SLICE), "dds_waitset_wait");
+    return 0;
+  }
+  if (!info.valid_data) return 0;
+  *silent_since = dds_time();
+  return 1;
+}
+
+int main(int argc, char** argv) {
+  /* 1. The options, and signals that only set a flag. */
+  const options o = parse_options(argc, argv);
+  install_signal_handlers();
+
+  /* 2. A participant, the topics, their QoS and a waitset on new states. */
+  const flight_io io = open_flight_io(o.domain);
+  fprintf(stderr, "external_autopilot: DDS domain %d, plan %s, waiting for the flight\n", o.domain,
+          o.hover ? "hover" : "turn");
+
+  /* 3. The cascade's gains. */
+  cascade pilot = design_cascade(&o);
+  int flying = 0; /* the first command was acknowledged by its readers */
   unsigned long long steps = 0;
   dds_time_t silent_since = dds_time(), stop_requested_at = 0;
 
-  /* 5. One command per state, until the state marked last. */
+  /* 4. One command per state, until the state marked last; the first waits for its readers. */
   for (;;) {
-    /* 5a. A signal: before the flight flies, leave; in flight, ask once for a clean end. */
-    if (last_signal && (!flying || signal_count > 1))
-      leave_on_signal(flying ? "flying (second signal)" : "waiting for the flight");
-    if (last_signal && !stop_requested_at) {
-      flight_FlightControl request;
-      memset(&request, 0, sizeof request);
-      snprintf(request.requester, sizeof request.requester, "external_autopilot");
-      snprintf(request.reason, sizeof request.reason, "signal %d", (int)last_signal);
-      check(dds_write(control, &request), "dds_write(FlightControl)");
-      fprintf(stderr, "external_autopilot: signal %d after step %llu: asked for a clean end\n", (int)last_signal, steps);
-      stop_requested_at = dds_time();
-    }
-    if (stop_requested_at && dds_time() - stop_requested_at > DDS_SECS(10)) leave_on_signal("waiting for the last state");
-
-    /* 5b. The next state, or a slice of waiting for it. */
+    answer_signal(&io, flying, steps, &stop_requested_at);
     flight_VehicleState state;
-    void* samples[1] = {&state};
-    dds_sample_info_t info;
-    const dds_return_t n = dds_take(reader, samples, &info, 1, 1);
-    check(n, "dds_take");
-    if (n == 0) {
-      if (flight_gone(reader)) {
-        fprintf(stderr, "external_autopilot: the flight is gone (no VehicleState writer) after step %llu\n", steps);
-        leave(3);
-      }
-      if (started && dds_time() - silent_since > DDS_SECS(60)) {
-        fprintf(stderr, "external_autopilot: no VehicleState for 60 s after step %llu: the flight is gone\n", steps);
-        leave(3);
-      }
-      check(dds_waitset_wait(waitset, NULL, 0, SLICE), "dds_waitset_wait");
-      continue;
-    }
-    if (!info.valid_data) continue;
-    silent_since = dds_time();
-
-    /* 5c. Attitude and speeds from the state. */
-    double roll, pitch, yaw;
-    euler(state.orientation, &roll, &pitch, &yaw);
-    if (!started) {
-      target_altitude = state.position[1];
-      target_yaw = previous_yaw = yaw;
-      started = 1;
-    } else if (state.time > previous_time) {
-      dt = state.time - previous_time;
-    }
-    previous_time = state.time;
-    const double vx = state.velocity[0], vy = state.velocity[1], vz = state.velocity[2];
-    const double forward_speed = vx * cos(yaw) - vz * sin(yaw);
-    const double horizontal_speed = hypot(vx, vz);
-
-    /* 5d. Flight plan (the paper's section 3.3), or hold for a hover. */
-    heading_change += wrap(yaw - previous_yaw);
-    previous_yaw = yaw;
-    if (phase == 0 && fabs(forward_speed - target_speed) < tolerance) {
-      phase = 1;
-      heading_change = 0;
-    } else if (phase == 1 && fabs(heading_change) >= PI / 2) {
-      phase = 2;
-    }
-    const double target_roll = phase == 1 ? bank : 0.0;
-
-    /* 5e. Coordinated turn: the nose follows the velocity, which turns at -g tan(roll) / v. */
-    const double coordinated = phase == 0 || phase == 3 ? 0.0 : -GRAVITY * tan(roll) / fmax(horizontal_speed, 5.0);
-    target_yaw = wrap(target_yaw + coordinated * dt);
-    const double target_pitch = pi_update(&forward, target_speed - forward_speed, dt);
-
-    /* 5f. Target Euler rates, then body rates (w = E(roll, pitch) * Euler rates). */
-    const double roll_dot = attitude_gain * (target_roll - roll);
-    const double pitch_dot = attitude_gain * (target_pitch - pitch);
-    const double yaw_dot = coordinated + attitude_gain * wrap(target_yaw - yaw);
-    const double wx = roll_dot + yaw_dot * sin(pitch);
-    const double wy = pitch_dot * sin(roll) + yaw_dot * cos(pitch) * cos(roll);
-    const double wz = pitch_dot * cos(roll) - yaw_dot * cos(pitch) * sin(roll);
-
-    /* 5g. Handling values from the rate and vertical-speed loops. */
-    const double aileron = pi_update(&roll_rate, wx - state.angular_velocity[0], dt);
-    const double rudder = pi_update(&yaw_rate, wy - state.angular_velocity[1], dt);
-    const double elevator = pi_update(&pitch_rate, wz - state.angular_velocity[2], dt);
-    const double target_vy = clamp(altitude_gain * (target_altitude - state.position[1]), -3.0, 3.0);
-    const double tilt = GRAVITY * (1.0 / (cos(roll) * cos(pitch)) - 1.0) / b_vy;
-    const double throttle = pi_update(&vertical, target_vy - vy, dt) + tilt;
-
-    /* 5h. Mixed onto the eight rotors, within the vehicle's speed limits (a speed outside them
-     * stops the flight), and published; the first command waits for its readers. */
+    if (!take_state(&io, pilot.started, steps, &silent_since, &state)) continue;
     flight_RotorCommand command;
-    command.step = state.step;
-    command.time = state.time;
-    for (int i = 0; i < ROTORS; ++i)
-      command.rotor_speed[i] = clamp(hover_speed + throttle + roll_sign[i] * aileron +
-                                         pitch_sign[i] * elevator + yaw_sign[i] * rudder,
-                                     min_speed, max_speed);
-    if (steps == 0) wait_for_readers(writer, readers);
-    check(dds_write(writer, &command), "dds_write(RotorCommand)");
-    if (steps == 0 && !wait_for_acks(writer, 60, "waiting for the first acknowledgement")) {
+    fly_cascade(&pilot, &state, &command);
+    if (steps == 0) wait_for_readers(io.writer, o.readers);
+    check(dds_write(io.writer, &command), "dds_write(RotorCommand)");
+    if (steps == 0 && !wait_for_acks(io.writer, 60, "waiting for the first acknowledgement")) {
       fprintf(stderr, "external_autopilot: the first RotorCommand was not acknowledged within 60 s\n");
       leave(3);
     }
@@ -378,8 +436,8 @@ int main(int argc, char** argv) {
     if (state.last) break;
   }
 
-  /* 6. Make sure the last command arrived, then leave. */
-  if (!wait_for_acks(writer, 5, "finishing"))
+  /* 5. Make sure the last command arrived, then leave. */
+  if (!wait_for_acks(io.writer, 5, "finishing"))
     fprintf(stderr, "external_autopilot: the last RotorCommand was not acknowledged within 5 s\n");
   printf("external_autopilot: answered %llu states%s\n", steps, last_signal ? " (ended on a signal)" : "");
   check(dds_delete(participant), "dds_delete");
