@@ -11,6 +11,7 @@ foreach(case end_time_nan_inf_negative_zero_and_beyond_3600_s_refused_by_every_s
              bad_scenario_refused_by_every_service_naming_file_and_key
              override_gain_outside_its_range_refused_naming_file_and_key
              override_gain_of_the_wrong_sign_refused_and_one_in_range_accepted
+             autopilot_without_a_rotor_plant_file_refused_saying_how_to_make_one
              flight_sh_refuses_bad_flags_and_files_before_starting_anyone
              stop_signal_before_the_flight_began_ends_each_service_with_128_plus_the_signal)
   add_test(NAME Flags.${case} COMMAND bash ${flags_test} ${case})

@@ -18,6 +18,10 @@ declare -A binary=(
   [recorder]=services/recorder/recorder
 )
 lockstep_roles=(dynamics autopilot fluid)  # service_main: a refusal is exit status 2
+# The autopilot designs its gains on a rotor-plant file: the bemt model's, made as flight.sh does.
+plant="$work/rotor_plant_bemt.json"
+"$build/services/fluid/bemt/bemt_plant" --vehicle "$here/vehicles/sd03.json" --scenario "$here/scenarios/turn.json" \
+  --out "$plant" > /dev/null || fail "bemt_plant could not make $plant"
 
 # refused ROLE WHAT ARGS...: the service exits non-zero (2 for the lock-step roles) and its
 # message contains WHAT.
@@ -84,9 +88,16 @@ case "$1" in
     autopilot_file_with "$work/wrong_sign.json" forward_speed kp 0.2
     refused autopilot "$work/wrong_sign.json: overrides.forward_speed.kp" --check --autopilot-config "$work/wrong_sign.json"
     autopilot_file_with "$work/tuned.json" forward_speed kp -0.3
-    "$build/${binary[autopilot]}" --check --autopilot-config "$work/tuned.json" || fail "a gain in its range was refused"
+    "$build/${binary[autopilot]}" --check --autopilot-config "$work/tuned.json" --rotor-plant "$plant" \
+      || fail "a gain in its range was refused"
     autopilot_file_with "$work/tuned.json" roll_rate kp 40
-    "$build/${binary[autopilot]}" --check --autopilot-config "$work/tuned.json" || fail "a gain in its range was refused"
+    "$build/${binary[autopilot]}" --check --autopilot-config "$work/tuned.json" --rotor-plant "$plant" \
+      || fail "a gain in its range was refused"
+    ;;
+  autopilot_without_a_rotor_plant_file_refused_saying_how_to_make_one)
+    # It links no rotor model, so without the file it has no plant to design on.
+    refused autopilot "make one with bemt_plant --out FILE" --check
+    "$build/${binary[autopilot]}" --check --rotor-plant "$plant" || fail "the autopilot refused the bemt plant file"
     ;;
   flight_sh_refuses_bad_flags_and_files_before_starting_anyone)
     fly() { "$here/deploy/flight.sh" --no-setup --quiet --fidelity bemt --domain 119 "$@"; }
@@ -116,6 +127,7 @@ case "$1" in
     for role in dynamics autopilot fluid monitor; do
       for signal in INT TERM; do
         out=(); [[ $role == monitor ]] && out=(--out "$work/out_monitor")
+        [[ $role == autopilot ]] && out=(--rotor-plant "$plant")
         "$build/${binary[$role]}" --dds inproc --match-timeout 600 --step-timeout 0.5 "${out[@]}" > "$work/said" 2>&1 &
         service=$!
         sleep 0.5
