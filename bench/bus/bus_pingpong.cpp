@@ -1,6 +1,6 @@
 // Round-trip latency of the bus between two processes (the building block of the lock-step:
 // each step is three one-way hops). Forks a pong process; prints one JSON line:
-//   {"bench":"bus_pingpong","vendor":...,"round_trips":...,"median_us":...,"p90_us":...}
+//   {"bench":"bus_pingpong","vendor":...,"round_trips":...,"median_us":...,"mean_us":...,"p90_us":...,"p99_us":...}
 //   bus_pingpong [fastdds|cyclone] [round trips] [domain]
 #include "bus/bus.hpp"
 
@@ -78,7 +78,12 @@ int main(int argc, char** argv) {
   int status = 0;
   waitpid(child, &status, 0);
   std::sort(rtt_us.begin(), rtt_us.end());
-  std::printf("{\"bench\":\"bus_pingpong\",\"vendor\":\"%s\",\"round_trips\":%d,\"median_us\":%.1f,\"p90_us\":%.1f}\n",
-              options.vendor.c_str(), n, rtt_us[rtt_us.size() / 2], rtt_us[rtt_us.size() * 9 / 10]);
+  // The mean is what a lock-step of many steps pays; the median hides a tail of slow trips.
+  double sum_us = 0.0;
+  for (const double t : rtt_us) sum_us += t;
+  std::printf("{\"bench\":\"bus_pingpong\",\"vendor\":\"%s\",\"round_trips\":%d,\"median_us\":%.1f,"
+              "\"mean_us\":%.1f,\"p90_us\":%.1f,\"p99_us\":%.1f}\n",
+              options.vendor.c_str(), n, rtt_us[rtt_us.size() / 2], sum_us / n, rtt_us[rtt_us.size() * 9 / 10],
+              rtt_us[rtt_us.size() * 99 / 100]);
   return 0;
 }

@@ -5,6 +5,7 @@ add_library(flight_bus STATIC
   src/bus.cpp
   src/inproc_bus.cpp
   src/lockstep.cpp
+  src/trace.cpp
   fastdds/fastdds_bus.cpp
   cyclone/cyclone_bus.cpp)
 target_include_directories(flight_bus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -6,6 +6,7 @@
 // the timeouts, so a flight gives the same numbers whatever the speed of its steps.
 
 #include "bus/bus.hpp"
+#include "bus/trace.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -83,6 +84,7 @@ class StepReader {
     const auto limit = previous_ ? timeouts_.step : timeouts_.match + timeouts_.step;
     const auto deadline = start + limit;
     const auto spin_end = start + timeouts_.spin;
+    trace::record(trace::Event::wait_begin, topic(), expected);
     for (;;) {
       while (auto message = reader_.take()) {
         if (previous_ && *message == *previous_) continue;  // exact duplicate: ignore
@@ -99,6 +101,7 @@ class StepReader {
                               " is not a finite number; the message is refused");
         previous_ = *message;
         producer_seen_ = true;
+        trace::record(trace::Event::taken, topic(), expected);
         return *message;
       }
       const auto now = clock::now();
@@ -122,7 +125,8 @@ class StepReader {
         continue;
       }
       // Short slices so that a vanished producer is noticed without waiting the full timeout.
-      reader_.wait_for_data(std::min<clock::duration>(deadline - now, std::chrono::milliseconds(100)));
+      if (reader_.wait_for_data(std::min<clock::duration>(deadline - now, std::chrono::milliseconds(100))))
+        trace::record(trace::Event::wake, topic(), expected);
     }
   }
 
@@ -151,7 +155,9 @@ class StepWriter {
         timeouts_(timeouts) {}
 
   void write(const T& message) {
+    trace::record(trace::Event::write_begin, topic(), message.step);
     writer_.write(message);
+    trace::record(trace::Event::write_end, topic(), message.step);
     if (!first_written_) {
       first_written_ = true;
       if (!writer_.wait_for_acknowledgments(timeouts_.match))
