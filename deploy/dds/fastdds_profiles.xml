@@ -78,6 +78,19 @@
           <allocated_samples>100</allocated_samples>
         </resourceLimitsQos>
       </topic>
+      <!-- Reliable timings (Fast DDS's defaults: heartbeat every 3 s, NACK suppression 0).
+           With a suppression of 0, every sample sent re-arms a timer that fires at once, one
+           wake-up of the participant's event thread per sample and reader (the trace of
+           issue 14: it doubled the CPU time of a round trip); 50 ms keeps that timer armed
+           through the lock-step. A NACK for a sample sent within the last 50 ms is answered
+           after it (a repair, rare on shared memory and loopback, waits that long). The
+           heartbeat asks the readers for their acknowledgements: every 3 s made the first
+           step, whose sample is not left until all readers acknowledged it
+           (bus/lockstep.hpp StepWriter), wait up to 3 s per hop; 50 ms. -->
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod>
+        <nackSupressionDuration><sec>0</sec><nanosec>50000000</nanosec></nackSupressionDuration>
+      </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="step_stream" is_default_profile="true">
@@ -94,6 +107,13 @@
           <allocated_samples>100</allocated_samples>
         </resourceLimitsQos>
       </topic>
+      <!-- A heartbeat asks for an acknowledgement within this delay (Fast DDS's default 5 ms).
+           The writer's history is full from step 1000 on (transient-local keeps every sample
+           until it must make room), and a full history sends a heartbeat with every sample:
+           each reader then answered every 5 ms, two wake-ups each time; 20 ms. -->
+      <times>
+        <heartbeatResponseDelay><sec>0</sec><nanosec>20000000</nanosec></heartbeatResponseDelay>
+      </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
 

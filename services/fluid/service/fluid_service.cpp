@@ -151,8 +151,11 @@ std::uint64_t run(const service::ServiceOptions& o, bus::Participant& participan
   if (const auto saved = checkpoints.resume()) fidelity->restore(saved->at("fidelity"), flow_file(checkpoints.first_step()));
   for (std::uint64_t k = checkpoints.first_step();; ++k) {
     if (checkpoints.due(k)) checkpoints.save(k, {{"fidelity", fidelity->save(flow_file(k))}});
-    const msg::VehicleState state = state_in.wait_for(k);
+    // The command first: it comes last (the autopilot answers the state that the dynamics
+    // wrote to both of us at once), so the state is already here and the fluid wakes once a
+    // step, not twice (bench/lockstep/trace_report.py).
     const msg::RotorCommand command = command_in.wait_for(k);
+    const msg::VehicleState state = state_in.wait_for(k);
     check_rotor_speeds(vehicle, command);
     const auto start = std::chrono::steady_clock::now();
     stats.begin_compute();
