@@ -2,7 +2,9 @@
 # Builds the project (deploy/setup.sh) and runs every benchmark in bench/, each printing one
 # JSON line per figure on stdout (progress and notes go to stderr). Benchmarks measure; they
 # never fail on speed.
-#   deploy/bench.sh [--only NAME]   NAME: dynamics, bemt, pingpong, lockstep, mesh, solver, resolved
+#   deploy/bench.sh [--only NAME]   NAME: dynamics, bemt, pingpong, lockstep, trace, mesh, solver, resolved
+# lockstep measures each vendor's round trip again itself, so that its ratios come from one run;
+# trace is the hop-by-hop breakdown of a step (bench/lockstep/lockstep_trace.sh).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 only=""
@@ -21,6 +23,7 @@ run bemt "$build/bench/bemt/bemt_bench"
 run pingpong "$build/bench/bus/bus_pingpong" fastdds 5000 161
 run pingpong "$build/bench/bus/bus_pingpong" cyclone 5000 162
 run lockstep "$here/bench/lockstep/lockstep_bench.sh"
+run trace "$here/bench/lockstep/lockstep_trace.sh"
 run mesh "$build/bench/cfd_mesh/cfd_mesh_bench"
 run solver "$build/bench/cfd/bench_solver"
 # The resolved fidelity on the coarse sd03 mesh (made once into meshes/, as flight.sh does):
