@@ -20,3 +20,8 @@ target_compile_definitions(step_writer_tests PRIVATE STEP_PEER="$<TARGET_FILE:st
 add_dependencies(step_writer_tests step_peer)
 flight_warnings(step_writer_tests)
 gtest_discover_tests(step_writer_tests DISCOVERY_TIMEOUT 30)
+
+# The hop-by-hop breakdown of bench/lockstep against traces whose segments are known.
+add_test(NAME Bus.trace_report_splits_a_step_into_its_hops
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/trace_report_test.py
+                 ${PROJECT_SOURCE_DIR}/bench/lockstep/trace_report.py)
