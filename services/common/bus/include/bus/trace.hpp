@@ -21,7 +21,7 @@ enum class Event : std::uint8_t {
   write_end,    // the vendor's write returned
 };
 
-inline constexpr std::uint32_t capacity = 1u << 20;  // [events] about 24 MiB when on
+inline constexpr std::uint32_t capacity = 1u << 20;  // [events] 32 MiB of address space when on
 
 bool enabled_from_environment();
 inline bool enabled() {
