@@ -8,7 +8,7 @@
 #                    [--autopilot-config FILE] [--external-autopilot [CMD]] [--match-timeout S]
 #                    [--secure] [--checkpoint-every STEPS] [--resume] [--supervise]
 #                    [--max-restarts N] [--mesh-preset coarse|medium|paper] [--mesh-dir DIR]
-#                    [--spin-up S] [--inner-iterations N] [--snapshot-every STEPS]
+#                    [--spin-up S] [--inner-iterations N] [--max-rotor-angle DEG] [--snapshot-every STEPS]
 #                    [--rotor-plant FILE|bemt] [--no-compare]
 #
 # --external-autopilot CMD flies with CMD (a shell command line) as the autopilot instead of
@@ -43,8 +43,10 @@
 #
 # --fidelity resolved (the default: the paper's Euler CFD) flies on the meshes in --mesh-dir
 # (default meshes/<vehicle>-<preset>, made with flight_mesh from --mesh-preset, default coarse,
-# if absent) with --inner-iterations pseudo-time iterations per step (default 1); the vehicle is
-# held for --spin-up seconds (default 1.0) while the rotors spin up to the hover speed;
+# if absent) with --inner-iterations pseudo-time iterations per step (default 1) and at most
+# --max-rotor-angle degrees of rotor turn per fluid step (default 0: one fluid step per bus step,
+# 12.7 degrees at hover; the README's rotor angle study says what smaller angles change); the
+# vehicle is held for --spin-up seconds (default 1.0) while the rotors spin up to the hover speed;
 # --snapshot-every writes field snapshots (VTU/PVD) into OUT/snapshots. The autopilot designs
 # its gains on --rotor-plant (default vehicles/sd03_propeller_rig_coarse.json: K_T, K_A and the
 # hover speed that fluid_rig measured on the coarse mesh; "bemt": the bemt model's), and the
@@ -121,6 +123,7 @@ fluid_flags=()
 snapshot_every=0
 spin_up=""
 inner_iterations=""
+max_rotor_angle=""
 rotor_plant=""
 compare=1
 while (($#)); do
@@ -152,6 +155,7 @@ while (($#)); do
     --mesh-dir) mesh_dir="$2"; shift 2 ;;
     --spin-up) spin_up="$2"; shift 2 ;;
     --inner-iterations) inner_iterations="$2"; shift 2 ;;
+    --max-rotor-angle) max_rotor_angle="$2"; shift 2 ;;
     --rotor-plant) rotor_plant="$2"; shift 2 ;;
     --no-compare) compare=0; shift ;;
     --snapshot-every) snapshot_every="$2"; shift 2 ;;
@@ -165,9 +169,11 @@ scenario="${scenario:-$here/scenarios/turn.json}"
 [[ "$fidelity" == resolved || "$fidelity" == bemt ]] || { echo "flight.sh: --fidelity must be resolved or bemt, got '$fidelity'" >&2; exit 2; }
 if [[ "$fidelity" == resolved ]]; then
   rotor_plant="${rotor_plant:-$here/vehicles/sd03_propeller_rig_coarse.json}"
-  fluid_flags+=(--spin-up "${spin_up:-1.0}" --inner-iterations "${inner_iterations:-1}")
+  fluid_flags+=(--spin-up "${spin_up:-1.0}" --inner-iterations "${inner_iterations:-1}"
+               --max-rotor-angle "${max_rotor_angle:-0}")
 else
-  [[ -z "$spin_up$inner_iterations" ]] || { echo "flight.sh: --spin-up and --inner-iterations are options of --fidelity resolved" >&2; exit 2; }
+  [[ -z "$spin_up$inner_iterations$max_rotor_angle" ]] \
+    || { echo "flight.sh: --spin-up, --inner-iterations and --max-rotor-angle are options of --fidelity resolved" >&2; exit 2; }
   compare=0
 fi
 [[ "$rotor_plant" == bemt ]] && rotor_plant=""

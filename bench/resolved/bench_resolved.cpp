@@ -3,7 +3,10 @@
 // estimated wall time of the whole turning flight at that pace. One JSON line of figures on
 // stdout; the steps' loads and residuals on stderr.
 //   bench_resolved MESH_DIR [STEPS=20] [INNER_ITERATIONS=3] [CFL=1] [VEHICLE=vehicles/sd03.json] [SNAPSHOT_DIR]
-// (with SNAPSHOT_DIR, a field snapshot after the last step)
+//                  [MAX_ROTOR_ANGLE_DEG]
+// (with SNAPSHOT_DIR, a field snapshot after the last step; "-" for VEHICLE or SNAPSHOT_DIR keeps
+// the default; MAX_ROTOR_ANGLE_DEG as fluid --max-rotor-angle, 0 = one fluid step per bus step,
+// default ResolvedOptions' own). STEPS count bus steps; INNER_ITERATIONS are per fluid step.
 #include "resolved/resolved_flow.hpp"
 
 #include "bemt/bemt_model.hpp"
@@ -20,7 +23,8 @@
 int main(int argc, char** argv) {
   using namespace flight;
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_resolved MESH_DIR [STEPS] [INNER_ITERATIONS] [CFL]\n");
+    std::fprintf(stderr, "usage: bench_resolved MESH_DIR [STEPS] [INNER_ITERATIONS] [CFL] [VEHICLE] [SNAPSHOT_DIR] "
+                 "[MAX_ROTOR_ANGLE_DEG]\n");
     return 2;
   }
   resolved::ResolvedOptions options;
@@ -29,7 +33,8 @@ int main(int argc, char** argv) {
   options.inner_iterations = argc > 3 ? std::atoi(argv[3]) : 3;
   options.cfl = argc > 4 ? std::atof(argv[4]) : 1.0;
   options.residual_drop = 0.0;  // always the full count of inner iterations
-  if (argc > 6) {
+  if (argc > 7) options.max_rotor_angle_deg = std::atof(argv[7]);
+  if (argc > 6 && std::string(argv[6]) != "-") {
     options.snapshot_dir = argv[6];
     options.snapshot_every = steps;
   }
@@ -55,9 +60,10 @@ int main(int argc, char** argv) {
     interface_s += flow.last_interface_update_s();
     double thrust = 0.0;
     for (double t : l.rotor_thrust_N) thrust += t;
-    std::fprintf(stderr, "step %3d  t %.4f s  lift %9.1f N  rotor thrust %9.1f N  rotor 0 %7.1f N %6.1f N m  inner %d  residual %.2e -> %.2e\n",
-                n + 1, flow.time_s(), l.force_world.y(), thrust, l.rotor_thrust_N[0], l.rotor_shaft_torque_Nm[0],
-                flow.last_inner_iterations(), flow.last_residual_initial(), flow.last_residual_final());
+    std::fprintf(stderr, "step %3d  t %.4f s  lift %9.1f N  rotor thrust %9.1f N  rotor 0 %7.1f N %6.1f N m  sub-steps %d  "
+                 "inner %d  residual %.2e -> %.2e\n", n + 1, flow.time_s(), l.force_world.y(), thrust, l.rotor_thrust_N[0],
+                 l.rotor_shaft_torque_Nm[0], flow.last_step().sub_steps, flow.last_inner_iterations(),
+                 flow.last_residual_initial(), flow.last_residual_final());
   }
   const fluid::AeroLoads last = flow.loads(Eigen::Quaterniond::Identity());
   std::fprintf(stderr, "rotor thrust [N] / shaft torque [N m]:");
@@ -68,11 +74,17 @@ int main(int argc, char** argv) {
   const double flight_steps = scenario.end_time_s / scenario.time_step_s;
   constexpr double spin_up_steps = 1000;  // flight.sh's default --spin-up 1.0 s at 1 ms
   const double flight_minutes = (flight_steps + spin_up_steps) * per_step / 60.0;
-  std::printf("{\"bench\":\"resolved\",\"cells\":%zu,\"threads\":%d,\"inner_iterations_per_step\":%d,"
+  // Spin-up steps are not in the summary: these are all flight steps, every one at the cap
+  // (residual drop 0), so the iterations per bus step are INNER_ITERATIONS times the sub-steps.
+  const double iterations_per_step = flow.summary().mean_iterations();
+  std::printf("{\"bench\":\"resolved\",\"cells\":%zu,\"threads\":%d,\"inner_iterations_per_step\":%.1f,"
+              "\"max_rotor_angle_deg\":%.2f,\"sub_steps_per_step\":%d,"
               "\"wall_per_step_s\":%.4f,\"interface_update_per_step_s\":%.4f,\"us_per_cell_inner_iteration\":%.3f,\"setup_s\":%.2f,"
               "\"estimated_turn_flight_min\":%.1f}\n",
-              flow.cell_count(), omp_get_max_threads(), options.inner_iterations, per_step, interface_s / steps,
-              1e6 * (per_step - interface_s / steps) / options.inner_iterations / static_cast<double>(flow.cell_count()), setup_s, flight_minutes);
+              flow.cell_count(), omp_get_max_threads(), iterations_per_step, options.max_rotor_angle_deg,
+              flow.last_step().sub_steps, per_step, interface_s / steps,
+              1e6 * (per_step - interface_s / steps) / iterations_per_step / static_cast<double>(flow.cell_count()), setup_s,
+              flight_minutes);
   std::fprintf(stderr, "bench_resolved: %.3f s per physical step; the whole turning flight (%.0f steps + %.0f of spin-up) ~%.0f min\n",
                per_step, flight_steps, spin_up_steps, flight_minutes);
 }

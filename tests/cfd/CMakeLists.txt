@@ -9,7 +9,8 @@ add_executable(cfd_numerics_tests
   snapshot_test.cpp
   moving_domain_test.cpp
   lusgs_test.cpp
-  implicit_solver_test.cpp)
+  implicit_solver_test.cpp
+  variable_step_test.cpp)
 target_link_libraries(cfd_numerics_tests PRIVATE fluid_cfd cfd_test_meshes GTest::gtest_main)
 target_compile_definitions(cfd_numerics_tests PRIVATE CFD_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 flight_warnings(cfd_numerics_tests)

@@ -31,6 +31,7 @@ nlohmann::json print_runs(const flight::rig::RigResult& r) {
     nlohmann::json rotors = nlohmann::json::array();
     std::printf("%.1f rad/s: %s after %d revolutions (%.3f s, last change %.2f%%)\n", run.speed_rad_s,
                 run.periodic ? "periodic" : "NOT periodic", run.revolutions, run.simulated_s, 100.0 * run.last_change);
+    std::printf("  inner iterations: %s; %d fluid steps per bus step\n", run.inner.text().c_str(), run.sub_steps_per_step);
     for (std::size_t i = 0; i < run.rotors.size(); ++i) {
       const auto& m = run.rotors[i];
       std::printf("  rotor %zu: thrust %.1f N, shaft torque %.2f N m, C_T %.5f, C_Q %.6f\n", i, m.thrust_N,
@@ -40,7 +41,14 @@ nlohmann::json print_runs(const flight::rig::RigResult& r) {
     }
     runs.push_back({{"speed_rad_s", run.speed_rad_s}, {"periodic", run.periodic}, {"revolutions", run.revolutions},
                     {"simulated_s", run.simulated_s}, {"last_change", run.last_change}, {"rotors", rotors},
-                    {"revolution_mean_thrust_N", run.revolution_mean_thrust_N}});
+                    {"revolution_mean_thrust_N", run.revolution_mean_thrust_N},
+                    {"inner_iterations", {{"steps", run.inner.steps()},
+                                          {"total", run.inner.total_iterations()},
+                                          {"mean_per_step", run.inner.mean_iterations()},
+                                          {"sub_steps_per_step", run.sub_steps_per_step},
+                                          {"steps_at_cap", run.inner.capped_steps()},
+                                          {"median_residual_drop", run.inner.median_drop()},
+                                          {"worst_residual_drop", run.inner.worst_drop()}}}});
   }
   return runs;
 }
@@ -70,7 +78,11 @@ int main(int argc, char** argv) {
   app.add_option("--residual-drop", o.resolved.residual_drop, "inner iterations stop when the residual fell by this")
       ->capture_default_str();
   app.add_flag("--implicit", o.resolved.implicit, "LU-SGS pseudo-time iterations (CFL 50 and more)");
-  app.add_flag("--log-steps", o.log_steps, "print every step's inner iterations, residuals and thrust");
+  app.add_option("--max-rotor-angle", o.resolved.max_rotor_angle_deg,
+                 "most degrees the rotor turns per fluid step; the scenario's step is split into equal fluid steps "
+                 "to keep it (0 = one fluid step per scenario step)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_flag("--log-steps", o.resolved.log_steps, "print every step's sub-steps, inner iterations, residuals and loads");
   app.add_option("--out", out_path, "write the results as JSON here");
   CLI11_PARSE(app, argc, argv);
   if (!free_stream.empty()) o.free_stream_m_s = {free_stream[0], free_stream[1], free_stream[2]};
@@ -82,7 +94,10 @@ int main(int argc, char** argv) {
       std::printf("K_T = %.3f N s/rad, K_A = %.4f N m s/rad (mean dT/dOmega, dQ/dOmega over the rotors)\n",
                   r.thrust_per_speed_N_per_rad_s, r.torque_per_speed_Nm_per_rad_s);
     if (!out_path.empty())
-      write_json(out_path, {{"mesh_dir", o.resolved.mesh_dir}, {"vehicle", o.vehicle_path}, {"runs", runs},
+      write_json(out_path, {{"mesh_dir", o.resolved.mesh_dir}, {"vehicle", o.vehicle_path},
+                            {"max_rotor_angle_deg", o.resolved.max_rotor_angle_deg},
+                            {"inner_iterations_cap", o.resolved.inner_iterations}, {"residual_drop", o.resolved.residual_drop},
+                            {"implicit", o.resolved.implicit}, {"cfl", o.resolved.cfl}, {"runs", runs},
                             {"K_T_N_s_per_rad", r.thrust_per_speed_N_per_rad_s},
                             {"K_A_N_m_s_per_rad", r.torque_per_speed_Nm_per_rad_s}});
     return 0;

@@ -31,9 +31,6 @@ RigRun run_at(const Vehicle& vehicle, const Scenario& scenario, const RigOptions
   const auto start = std::chrono::steady_clock::now();
   for (long n = 1; n <= max_steps; ++n) {
     const fluid::AeroLoads loads = flow.step(held, speeds, dt);
-    if (o.log_steps)
-      std::fprintf(stderr, "step %ld: %d iterations, residual %.3e -> %.3e, thrust %.1f\n", n, flow.last_inner_iterations(),
-                   flow.last_residual_initial(), flow.last_residual_final(), loads.rotor_thrust_N[0]);
     for (std::size_t i = 0; i < rotors; ++i) {
       thrust_sum[i] += loads.rotor_thrust_N[i];
       torque_sum[i] += loads.rotor_shaft_torque_Nm[i];
@@ -52,8 +49,9 @@ RigRun run_at(const Vehicle& vehicle, const Scenario& scenario, const RigOptions
     run.revolution_mean_thrust_N.push_back(mean);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::fprintf(stderr, "rig: %.1f rad/s revolution %d (t = %.3f s): thrust %.1f N, torque %.1f N m, change %.2f%%, "
-                 "%.1f s wall, ~%.0f s left at most\n", speed, run.revolutions, n * dt, mean, run.rotors[0].shaft_torque_Nm,
-                 100.0 * run.last_change, wall, wall * static_cast<double>(max_steps - n) / static_cast<double>(n));
+                 "%.1f s wall, ~%.0f s left at most; %s\n", speed, run.revolutions, n * dt, mean, run.rotors[0].shaft_torque_Nm,
+                 100.0 * run.last_change, wall, wall * static_cast<double>(max_steps - n) / static_cast<double>(n),
+                 flow.summary().text().c_str());
     run.simulated_s = static_cast<double>(n) * dt;
     // Periodic once the mean thrust has changed by less than the tolerance for three revolutions
     // in a row: a single quiet revolution is no proof (the wake of a started rotor has
@@ -66,6 +64,8 @@ RigRun run_at(const Vehicle& vehicle, const Scenario& scenario, const RigOptions
     }
     if (run.periodic) break;
   }
+  run.inner = flow.summary();
+  run.sub_steps_per_step = flow.last_step().sub_steps;
   if (run.rotors.empty())
     throw ConfigError("--max-time " + std::to_string(o.max_time_s) + " s is shorter than one revolution at " +
                       std::to_string(speed) + " rad/s");

@@ -23,7 +23,6 @@ struct RigOptions {
   double periodic_tolerance = 0.01;                        // [-] change of a revolution's mean thrust, 3 in a row
   int min_revolutions = 3;                                 // [-] before periodicity is judged
   int fixed_revolutions = 0;                               // [-] > 0: exactly this many, periodic or not
-  bool log_steps = false;                                  // every step's inner iterations and residuals to stderr
 };
 
 struct RotorMeans {
@@ -41,6 +40,8 @@ struct RigRun {
   double last_change = 0.0;        // [-] that change
   std::vector<RotorMeans> rotors;
   std::vector<double> revolution_mean_thrust_N;  // [N] rotor 0, per revolution (convergence history)
+  resolved::ConvergenceSummary inner;            // the inner iterations of every bus step of the run
+  int sub_steps_per_step = 1;                    // [-] fluid steps per bus step at this speed
 };
 
 struct RigResult {

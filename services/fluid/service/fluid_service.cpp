@@ -42,6 +42,14 @@ class ResolvedFidelity : public Fidelity {
     std::fprintf(stderr, "fluid: resolved CFD on %zu cells from %s; spin-up %.3f s to %.1f rad/s (%s hover trim)\n",
                  flow_.cell_count(), options.mesh_dir.c_str(), options.spin_up_s, hover_speed,
                  rotor_plant_path.empty() ? "bemt" : rotor_plant_path.c_str());
+    const std::vector<double> hover(vehicle.rotors.size(), hover_speed);
+    std::fprintf(stderr, "fluid: inner iterations %s, at most %d per fluid step to a residual drop of %.1e; %s "
+                 "(%d fluid steps per bus step at the hover speed)\n", options.implicit ? "LU-SGS" : "two-stage RK",
+                 options.inner_iterations, options.residual_drop,
+                 options.max_rotor_angle_deg > 0.0 ? ("at most " + std::to_string(options.max_rotor_angle_deg) +
+                                                      " degrees of rotor turn per fluid step").c_str()
+                                                   : "one fluid step per bus step",
+                 resolved::fluid_sub_steps(hover, scenario.time_step_s, options.max_rotor_angle_deg));
     if (options.spin_up_s > 0.0) flow_.spin_up(hover_speed, options.spin_up_s, scenario.time_step_s);
     dt_s_ = scenario.time_step_s;
   }
@@ -58,6 +66,7 @@ class ResolvedFidelity : public Fidelity {
   std::uint32_t inner_iterations() const override { return static_cast<std::uint32_t>(flow_.last_inner_iterations()); }
   double residual_initial() const override { return flow_.last_residual_initial(); }
   double residual_final() const override { return flow_.last_residual_final(); }
+  std::string summary() const override { return "fluid: inner iterations of the flight: " + flow_.summary().text(); }
 
  private:
   resolved::ResolvedFlow flow_;
@@ -87,6 +96,12 @@ void add_resolved_flags(CLI::App& app, resolved::ResolvedOptions& r) {
   app.add_option("--cfl", r.cfl, "resolved: pseudo-time CFL number")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--residual-drop", r.residual_drop, "resolved: inner iterations stop when the residual fell by this")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  app.add_option("--max-rotor-angle", r.max_rotor_angle_deg,
+                 "resolved: most degrees any rotor turns per fluid step; the bus step is split into equal fluid "
+                 "steps to keep it (0 = one fluid step per bus step)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_flag("--implicit", r.implicit, "resolved: LU-SGS pseudo-time iterations (CFL 50 and more) instead of two-stage RK");
+  app.add_flag("--log-steps", r.log_steps, "resolved: a line per step on stderr (sub-steps, inner iterations, residual drop)");
   app.add_option("--snapshot-dir", r.snapshot_dir, "resolved: write field snapshots (VTU/PVD) here");
   app.add_option("--snapshot-every", r.snapshot_every, "resolved: a snapshot every this many steps (0 = none)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
@@ -175,6 +190,7 @@ std::uint64_t run(const service::ServiceOptions& o, bus::Participant& participan
     status.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     status_out.write(status);
     if (state.last) {
+      if (const std::string summary = fidelity->summary(); !summary.empty()) std::fprintf(stderr, "%s\n", summary.c_str());
       loads_out.wait_for_acknowledgments(std::chrono::seconds(5));
       status_out.wait_for_acknowledgments(std::chrono::seconds(5));
       stats.write(o.stats_path, "fluid");

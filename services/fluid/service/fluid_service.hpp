@@ -26,6 +26,8 @@ class Fidelity {
   virtual std::uint32_t inner_iterations() const { return 0; }
   virtual double residual_initial() const { return 0.0; }
   virtual double residual_final() const { return 0.0; }
+  // A line for the end of the flight's log (the resolved flow's inner iterations), "" for none.
+  virtual std::string summary() const { return ""; }
   // What a checkpoint holds to continue the flow from a step (service/checkpoint.hpp);
   // a stateless fidelity (bemt) saves nothing.
   // blob_path: where a fidelity with much state (the resolved flow) may write it in binary.

@@ -6,6 +6,7 @@
 #include "cfd/sliding_interface.hpp"
 #include "cfd/snapshot.hpp"
 #include "cfd/solver.hpp"
+#include "flight/json_config.hpp"
 #include "resolved/flow_checkpoint.hpp"
 #include "resolved/load_split.hpp"
 #include "resolved/vehicle_zones.hpp"
@@ -15,6 +16,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
+#include <stdexcept>
+#include <string>
 
 namespace flight::resolved {
 namespace {
@@ -39,7 +43,26 @@ std::vector<RotorAxis> rotor_axes(const Vehicle& vehicle, const cfd::SlidingMesh
   return axes;
 }
 
+// The whole number just at or above x, but x itself when within 1e-9 above a whole number
+// (round-off in a speed or a step must not add a sub-step).
+double whole_steps(double x) { return std::ceil(x - 1e-9 * std::max(1.0, x)); }
+
 }  // namespace
+
+int fluid_sub_steps(std::span<const double> rotor_speed, double dt, double max_angle_deg, double previous_dt) {
+  double n = 1.0;
+  if (max_angle_deg > 0.0) {
+    double fastest = 0.0;
+    for (const double omega : rotor_speed) fastest = std::max(fastest, std::abs(omega));
+    n = std::max(n, whole_steps(fastest * dt / (max_angle_deg * std::numbers::pi / 180.0)));
+  }
+  if (previous_dt > 0.0) n = std::max(n, whole_steps(dt / (2.0 * previous_dt)));
+  if (!(n <= 100000.0))
+    throw std::invalid_argument("fluid_sub_steps: " + std::to_string(n) + " fluid steps for one bus step of " +
+                                std::to_string(dt) + " at a rotor angle of at most " + std::to_string(max_angle_deg) +
+                                " degrees; expected at most 100000");
+  return static_cast<int>(n);
+}
 
 // The multi-zone mesh in units of L, its rotating zones, the solver over it and its walls.
 struct ResolvedFlow::Parts {
@@ -83,6 +106,9 @@ struct ResolvedFlow::Parts {
 
 ResolvedFlow::ResolvedFlow(const Vehicle& vehicle, const Scenario& scenario, const ResolvedOptions& options)
     : options_(options), scales_(reference_scales(vehicle, scenario)) {
+  if (!(options.max_rotor_angle_deg >= 0.0 && std::isfinite(options.max_rotor_angle_deg)))
+    throw ConfigError("resolved flow: max_rotor_angle_deg (--max-rotor-angle) must be 0 (one fluid step per bus step) "
+                      "or a positive number of degrees, got " + std::to_string(options.max_rotor_angle_deg));
   if (options.threads > 0) omp_set_num_threads(options.threads);
   parts_ = std::make_unique<Parts>(vehicle, options, scales_);
   if (!options.snapshot_dir.empty() && options.snapshot_every > 0)
@@ -106,8 +132,8 @@ void ResolvedFlow::spin_up(double speed_rad_s, double duration_s, double dt_s) {
     const fluid::AeroLoads l = step(still, speeds, dt_s);
     if ((n + 1) % std::max(1L, steps / 10) == 0 || n + 1 == steps)
       std::fprintf(stderr, "fluid: spin-up %ld/%ld steps (%.0f rad/s): lift %.0f N, %d inner iterations, residual %.2e -> %.2e\n",
-                   n + 1, steps, fraction * speed_rad_s, l.force_world.y(), last_iterations_, last_residual_initial_,
-                   last_residual_final_);
+                   n + 1, steps, fraction * speed_rad_s, l.force_world.y(), last_.inner_iterations, last_.residual_initial,
+                   last_.residual_final);
   }
   spinning_up_ = false;
 }
@@ -121,16 +147,31 @@ fluid::AeroLoads ResolvedFlow::step(const fluid::BodyMotion& motion, std::span<c
   parts_->solver.set_zone_angular_speeds(zone_speed);
   const Eigen::Vector3d velocity_body = motion.orientation.conjugate() * motion.velocity_world / scales_.sound_speed_m_s;
   parts_->solver.set_rigid_motion(velocity_body, motion.angular_velocity_body * t);
-  const cfd::IterationReport report = parts_->solver.step(dt_s / t);
-  last_iterations_ = report.iterations;
-  last_residual_initial_ = report.first_residual;
-  last_residual_final_ = report.last_residual;
-  last_interface_update_s_ = report.interface_update_s;
+  // In the solver's units throughout, so that a restored flow (whose previous step comes from
+  // the checkpoint in those units) chooses the same n as the uninterrupted one.
+  const int n = fluid_sub_steps(zone_speed, dt_s / t, options_.max_rotor_angle_deg, last_sub_step_);
+  // dt_s / n first, then into L/c: the same bits as n separate bus steps of dt_s / n.
+  const double sub_step = dt_s / n / t;
+  last_ = StepConvergence{};
+  for (int i = 0; i < n; ++i) last_.add(parts_->solver.step(sub_step));
+  last_sub_step_ = sub_step;
+  const fluid::AeroLoads l = loads(motion.orientation);
   if (!spinning_up_) {
     ++steps_;  // flight steps: the snapshot cadence counts from the release
+    summary_.add(last_);
+    if (options_.log_steps) log_step(l);
     write_snapshot_if_due();
   }
-  return loads(motion.orientation);
+  return l;
+}
+
+void ResolvedFlow::log_step(const fluid::AeroLoads& l) const {
+  double thrust = 0.0;
+  for (const double x : l.rotor_thrust_N) thrust += x;
+  std::fprintf(stderr, "fluid: step %ld t %.4f s: %d sub-steps, %d inner iterations%s, residual %.3e -> %.3e (drop %.2e), "
+               "lift %.1f N, rotor thrust %.1f N\n", steps_, time_s(), last_.sub_steps, last_.inner_iterations,
+               last_.hit_cap ? " (cap)" : "", last_.residual_initial, last_.residual_final, last_.drop(), l.force_world.y(),
+               thrust);
 }
 
 fluid::AeroLoads ResolvedFlow::loads(const Eigen::Quaterniond& orientation) const {
@@ -144,6 +185,7 @@ void ResolvedFlow::save(const std::string& path) const {
 void ResolvedFlow::restore(const std::string& path) {
   const FlowCheckpoint c = load_flow_checkpoint(path, cell_count(), parts_->sliding.rotating_zones().size());
   steps_ = static_cast<long>(c.flight_steps);
+  last_sub_step_ = c.state.completed_steps > 0 ? c.state.previous_dt : 0.0;
   parts_->solver.restore_flow_state(c.state);
 }
 

@@ -13,8 +13,18 @@
 // Release: before the first step of the flight, the vehicle is held fixed while the rotors spin
 // up from rest to the hover speed over the first half of spin_up_s and turn at it for the second
 // half, so that the flight starts in a developed hover flow rather than an impulsive start.
+//
+// Rotor angle per fluid step (issue 10 item 4): step() splits the bus step into n equal fluid
+// sub-steps, n the least that keeps every rotor's turn per sub-step within max_rotor_angle_deg
+// (fluid_sub_steps below); the bus step stays the scenario's. BDF2 takes its variable-step
+// coefficients (cfd/dual_time.hpp) from the solver's previous step, so a change of n between
+// bus steps, a checkpoint and its restore all keep the history consistent. The loads returned
+// are those of the last sub-step: the wall pressure at the end of the bus step, the same
+// instant the dynamics receives them for and the flow a checkpoint saves (loads() of the
+// current flow), and with n = 1 exactly what the flow gave before.
 
 #include "fluid/loads.hpp"
+#include "resolved/convergence.hpp"
 #include "flight/scenario.hpp"
 #include "flight/vehicle.hpp"
 #include "resolved/reference_scales.hpp"
@@ -32,10 +42,22 @@ struct ResolvedOptions {
   double cfl = 1.0;                  // [-] pseudo-time CFL number (the 2-stage march diverged at 5)
   double residual_drop = 1e-2;       // [-] inner iterations stop when the residual fell by this
   bool implicit = false;             // LU-SGS pseudo-time iterations (cfd/lusgs.hpp) instead of 2-stage RK
+  // [deg] the most any rotor turns in one fluid step; 0: one fluid step per bus step (as before
+  // issue 10: 12.7 degrees at 222 rad/s and 1 ms).
+  double max_rotor_angle_deg = 3.0;
+  bool log_steps = false;            // a line per bus step on stderr (sub-steps, iterations, drop, loads)
   std::string snapshot_dir;          // "" = no field snapshots
   int snapshot_every = 0;            // [steps] 0 = none
   int threads = 0;                   // OpenMP threads, 0 = the default
 };
+
+// Fluid sub-steps of a bus step of dt: the least n >= 1 with max_i |omega_i| dt / n <= max_angle
+// (0: no limit), and, after a previous fluid step of previous_dt (0: none), at least
+// dt / (2 previous_dt), so that the BDF2 step ratio never exceeds 2 when the speeds drop (the
+// variable-step BDF2 is zero-stable only below 1 + sqrt(2)). Any consistent time unit, omega in
+// rad per that unit. Ratios within 1e-9 of a whole number round down, so round-off in the speeds
+// does not add a sub-step. Throws std::invalid_argument beyond 100000 sub-steps.
+int fluid_sub_steps(std::span<const double> rotor_speed, double dt, double max_angle_deg, double previous_dt = 0.0);
 
 // One physical step at a time; what the fluid service's Fidelity interface calls.
 class ResolvedFlow {
@@ -45,8 +67,8 @@ class ResolvedFlow {
 
   // Holds the vehicle still and spins the rotors up to speed_rad_s (release, above).
   void spin_up(double speed_rad_s, double duration_s, double dt_s);
-  // Advances the flow by dt with the vehicle's motion and the rotor speeds [rad/s] and
-  // returns the wall pressure loads.
+  // Advances the flow by the bus step dt (in fluid sub-steps: above) with the vehicle's motion
+  // and the rotor speeds [rad/s] held over it, and returns the wall pressure loads at its end.
   fluid::AeroLoads step(const fluid::BodyMotion& motion, std::span<const double> rotor_speed_rad_s, double dt_s);
   // Loads of the current flow (motion only rotates the forces into world axes).
   fluid::AeroLoads loads(const Eigen::Quaterniond& orientation) const;
@@ -56,25 +78,30 @@ class ResolvedFlow {
   void save(const std::string& path) const;
   void restore(const std::string& path);
 
-  int last_inner_iterations() const { return last_iterations_; }
-  double last_residual_initial() const { return last_residual_initial_; }
-  double last_residual_final() const { return last_residual_final_; }
-  double last_interface_update_s() const { return last_interface_update_s_; }  // [s] wall
+  // The last bus step's inner iterations (over its sub-steps), and the flight steps' summary
+  // since construction or restore (not the spin-up's).
+  const StepConvergence& last_step() const { return last_; }
+  const ConvergenceSummary& summary() const { return summary_; }
+  int last_inner_iterations() const { return last_.inner_iterations; }
+  double last_residual_initial() const { return last_.residual_initial; }
+  double last_residual_final() const { return last_.residual_final; }
+  double last_interface_update_s() const { return last_.interface_update_s; }  // [s] wall
   std::size_t cell_count() const;
   double time_s() const;
 
  private:
   struct Parts;  // the manifest, the sliding mesh, the solver, the walls (resolved_flow.cpp)
   void write_snapshot_if_due();
+  void log_step(const fluid::AeroLoads& loads) const;
 
   std::unique_ptr<Parts> parts_;
   ResolvedOptions options_;
   ReferenceScales scales_;
   long steps_ = 0;            // flight steps computed (not the spin-up's)
   bool spinning_up_ = false;
-  int last_iterations_ = 0;
-  double last_residual_initial_ = 0.0, last_residual_final_ = 0.0;
-  double last_interface_update_s_ = 0.0;
+  StepConvergence last_;
+  ConvergenceSummary summary_;
+  double last_sub_step_ = 0.0;  // [L/c] the solver's last step (its BDF2 previous_dt), 0 before the first
 };
 
 }  // namespace flight::resolved

@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# Rotor angle per fluid step (issue 10 item 4, study "time" of item 6): the isolated SD-03
+# propeller in hover at 209.7 rad/s through fluid_rig, the scenario's 1 ms step split into fluid
+# sub-steps so that the rotor turns at most 12.7, 6, 3 and 1.5 degrees per fluid step, with the
+# LU-SGS (CFL 100) and the explicit two-stage RK (CFL 1) inner iterations, each to a residual
+# drop of 1e-2 or a cap. Prints a table (thrust, torque, FM = T^1.5 / (sqrt(2 rho A) Q Omega),
+# inner iterations per bus step, residual drop reached) and writes the rig's JSON per run.
+# A study for the README, not a CI test: on 2 shared cores a revolution at 1.5 degrees takes
+# about a quarter of an hour.
+#   rotor_angle_study.sh [--revolutions N=1] [--cap N=20] [--drop X=1e-2] [--angles "12.7 6 3 1.5"]
+#                        [--solvers "lusgs rk"] [--mesh-dir DIR] [--out DIR]
+# Without --mesh-dir, the coarse preset's mesh of vehicles/isolated_rotor.json is made in OUT/mesh.
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+build="${FLIGHT_BUILD_DIR:-$here/build}"
+revolutions=1 cap=20 drop=1e-2 angles="12.7 6 3 1.5" solvers="lusgs rk" mesh="" out="$here/build/rotor_angle_study"
+while (($#)); do
+  case "$1" in
+    --revolutions) revolutions="$2"; shift 2 ;;
+    --cap) cap="$2"; shift 2 ;;
+    --drop) drop="$2"; shift 2 ;;
+    --angles) angles="$2"; shift 2 ;;
+    --solvers) solvers="$2"; shift 2 ;;
+    --mesh-dir) mesh="$2"; shift 2 ;;
+    --out) out="$2"; shift 2 ;;
+    *) echo "rotor_angle_study.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+done
+mkdir -p "$out"
+if [[ -z "$mesh" ]]; then
+  mesh="$out/mesh"
+  [[ -f "$mesh/zones.json" ]] || nice -n 10 "$build/services/fluid/mesh_tool/flight_mesh" --vehicle "$here/vehicles/isolated_rotor.json" \
+    --no-mass-properties --preset coarse --output "$mesh" > "$out/mesh.log"
+fi
+for solver in $solvers; do
+  case "$solver" in
+    lusgs) flags=(--implicit --cfl 100) ;;
+    rk) flags=(--cfl 1) ;;
+    *) echo "rotor_angle_study.sh: --solvers: lusgs or rk, got $solver" >&2; exit 2 ;;
+  esac
+  for angle in $angles; do
+    run="$out/${solver}_${angle}deg"
+    [[ -f "$run.json" ]] && continue  # done before (remove it to run again)
+    nice -n 10 "$build/services/fluid/rig/fluid_rig" --mesh-dir "$mesh" --speed 209.7 --revolutions "$revolutions" \
+      "${flags[@]}" --inner-iterations "$cap" --residual-drop "$drop" --max-rotor-angle "$angle" \
+      --out "$run.json.partial" > "$run.log" 2>&1
+    mv "$run.json.partial" "$run.json"
+  done
+done
+/usr/bin/python3 - "$out" "$here/vehicles/isolated_rotor.json" $solvers -- $angles <<'PY'
+import json, math, os, sys
+out, vehicle = sys.argv[1], json.load(open(sys.argv[2]))
+split = sys.argv.index("--")
+solvers, angles = sys.argv[3:split], sys.argv[split + 1:]
+radius = next(iter(vehicle["propellers"].values()))["radius_m"]
+rho = 1.2  # scenarios/hover.json
+area = math.pi * radius ** 2
+print("| inner | max angle [deg] | sub-steps | angle [deg] | thrust [N] | torque [N m] | FM | iterations per bus step |"
+      " bus steps at the cap | residual drop median / worst |")
+print("|---|---|---|---|---|---|---|---|---|---|")
+for solver in solvers:
+    for angle in angles:
+        path = os.path.join(out, f"{solver}_{angle}deg.json")
+        if not os.path.exists(path):
+            continue
+        r = json.load(open(path))
+        run = r["runs"][0]
+        m, it = run["rotors"][0], run["inner_iterations"]
+        omega = run["speed_rad_s"]
+        t, q = m["thrust_N"], m["shaft_torque_Nm"]
+        fm = t ** 1.5 / (math.sqrt(2 * rho * area) * q * omega) if t > 0 and q > 0 else float("nan")
+        n = it["sub_steps_per_step"]
+        turn = math.degrees(omega * 1e-3) / n
+        print(f"| {'LU-SGS CFL 100' if solver == 'lusgs' else 'RK CFL 1'} | {angle} | {n} | {turn:.2f} | {t:.1f} | {q:.2f} |"
+              f" {fm:.3f} | {it['mean_per_step']:.1f} | {it['steps_at_cap']}/{it['steps']} |"
+              f" {it['median_residual_drop']:.2e} / {it['worst_residual_drop']:.2e} |")
+PY
