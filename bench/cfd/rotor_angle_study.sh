@@ -4,9 +4,11 @@
 # sub-steps so that the rotor turns at most 12.7, 6, 3 and 1.5 degrees per fluid step, with the
 # LU-SGS (CFL 100) and the explicit two-stage RK (CFL 1) inner iterations, each to a residual
 # drop of 1e-2 or a cap. Prints a table (thrust, torque, FM = T^1.5 / (sqrt(2 rho A) Q Omega),
-# inner iterations per bus step, residual drop reached) and writes the rig's JSON per run.
-# A study for the README, not a CI test: on 2 shared cores a revolution at 1.5 degrees takes
-# about a quarter of an hour.
+# inner iterations per bus step, residual drop reached; thrust and torque are the last
+# revolution's means) and writes the rig's JSON per run.
+# A study for the README, not a CI test: a revolution at 1.5 degrees (9 fluid steps per bus
+# step, 5400 inner iterations) took 9 to 25 minutes on the shared 2-core machine. The wall
+# column is the run's own, on whatever load the machine had.
 #   rotor_angle_study.sh [--revolutions N=1] [--cap N=20] [--drop X=1e-2] [--angles "12.7 6 3 1.5"]
 #                        [--solvers "lusgs rk"] [--mesh-dir DIR] [--out DIR]
 # Without --mesh-dir, the coarse preset's mesh of vehicles/isolated_rotor.json is made in OUT/mesh.
@@ -48,7 +50,7 @@ for solver in $solvers; do
   done
 done
 /usr/bin/python3 - "$out" "$here/vehicles/isolated_rotor.json" $solvers -- $angles <<'PY'
-import json, math, os, sys
+import json, math, os, re, sys
 out, vehicle = sys.argv[1], json.load(open(sys.argv[2]))
 split = sys.argv.index("--")
 solvers, angles = sys.argv[3:split], sys.argv[split + 1:]
@@ -56,8 +58,8 @@ radius = next(iter(vehicle["propellers"].values()))["radius_m"]
 rho = 1.2  # scenarios/hover.json
 area = math.pi * radius ** 2
 print("| inner | max angle [deg] | sub-steps | angle [deg] | thrust [N] | torque [N m] | FM | iterations per bus step |"
-      " bus steps at the cap | residual drop median / worst |")
-print("|---|---|---|---|---|---|---|---|---|---|")
+      " bus steps at the cap | residual drop median / worst | wall [s] | thrust per revolution [N] |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|")
 for solver in solvers:
     for angle in angles:
         path = os.path.join(out, f"{solver}_{angle}deg.json")
@@ -71,7 +73,9 @@ for solver in solvers:
         fm = t ** 1.5 / (math.sqrt(2 * rho * area) * q * omega) if t > 0 and q > 0 else float("nan")
         n = it["sub_steps_per_step"]
         turn = math.degrees(omega * 1e-3) / n
+        walls = re.findall(r"([0-9.]+) s wall", open(os.path.join(out, f"{solver}_{angle}deg.log")).read())
         print(f"| {'LU-SGS CFL 100' if solver == 'lusgs' else 'RK CFL 1'} | {angle} | {n} | {turn:.2f} | {t:.1f} | {q:.2f} |"
               f" {fm:.3f} | {it['mean_per_step']:.1f} | {it['steps_at_cap']}/{it['steps']} |"
-              f" {it['median_residual_drop']:.2e} / {it['worst_residual_drop']:.2e} |")
+              f" {it['median_residual_drop']:.2e} / {it['worst_residual_drop']:.2e} | {walls[-1] if walls else '?'} |"
+              f" {', '.join('%.1f' % x for x in run['revolution_mean_thrust_N'])} |")
 PY
