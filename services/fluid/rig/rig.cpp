@@ -114,10 +114,7 @@ RigRun run_at(const Vehicle& vehicle, const Scenario& scenario, const RigOptions
   const auto start = std::chrono::steady_clock::now();
   for (long n = 1; n <= max_steps; ++n) {
     const fluid::AeroLoads loads = flow.step(held, speeds, dt);
-    if (o.log_steps)
-      std::fprintf(stderr, "step %ld: %d iterations, residual %.3e -> %.3e, thrust %.1f\n", n, flow.last_inner_iterations(),
-                   flow.last_residual_initial(), flow.last_residual_final(), loads.rotor_thrust_N[0]);
-    revolutions.add(loads, flow.blade_loads());
+    revolutions.add(loads, flow.blade_loads());  // every step's line: ResolvedOptions::log_steps
     if (n % steps_per_revolution != 0) continue;
     revolutions.close(steps_per_revolution);
     ++run.revolutions;
@@ -131,6 +128,8 @@ RigRun run_at(const Vehicle& vehicle, const Scenario& scenario, const RigOptions
     }
     if (!run.stop.empty()) break;
   }
+  run.inner = flow.summary();
+  run.sub_steps_per_step = flow.last_step().sub_steps;
   if (run.rotors.empty())
     throw ConfigError("--max-time " + std::to_string(o.max_time_s) + " s and --max-revolutions " +
                       std::to_string(o.max_revolutions) + " leave less than one revolution at " + std::to_string(speed) +

@@ -30,7 +30,6 @@ struct RigOptions {
   resolved::SettlingOptions settling;                      // tolerance of the limits (1 %) and the fit
   int min_revolutions = 3;                                 // [-] before settling is judged
   int fixed_revolutions = 0;                               // [-] > 0: exactly this many, settled or not
-  bool log_steps = false;                                  // every step's inner iterations and residuals to stderr
 };
 
 // A load's limit over the revolutions (resolved/settling.hpp) and its last revolution's mean.
@@ -62,6 +61,8 @@ struct RigRun {
   std::vector<RotorMeans> rotors;
   std::vector<double> revolution_mean_thrust_N;    // [N] rotor 0, per revolution (convergence history)
   std::vector<double> revolution_mean_torque_Nm;  // [N m] rotor 0, per revolution
+  resolved::ConvergenceSummary inner;              // the inner iterations of every bus step of the run
+  int sub_steps_per_step = 1;                      // [-] fluid steps per bus step at this speed
 };
 
 struct RigResult {
