@@ -10,12 +10,14 @@
 # step, 5400 inner iterations) took 9 to 25 minutes on the shared 2-core machine. The wall
 # column is the run's own, on whatever load the machine had.
 #   rotor_angle_study.sh [--revolutions N=1] [--cap N=20] [--drop X=1e-2] [--angles "12.7 6 3 1.5"]
-#                        [--solvers "lusgs rk"] [--mesh-dir DIR] [--out DIR]
+#                        [--solvers "lusgs rk"] [--mesh-dir DIR] [--out DIR] [--table-only]
+# A run whose OUT/<solver>_<angle>deg.json exists is not run again; --table-only runs nothing
+# and prints the table of the runs in OUT.
 # Without --mesh-dir, the coarse preset's mesh of vehicles/isolated_rotor.json is made in OUT/mesh.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="${FLIGHT_BUILD_DIR:-$here/build}"
-revolutions=1 cap=20 drop=1e-2 angles="12.7 6 3 1.5" solvers="lusgs rk" mesh="" out="$here/build/rotor_angle_study"
+revolutions=1 cap=20 drop=1e-2 angles="12.7 6 3 1.5" solvers="lusgs rk" mesh="" out="$here/build/rotor_angle_study" execute=1
 while (($#)); do
   case "$1" in
     --revolutions) revolutions="$2"; shift 2 ;;
@@ -25,11 +27,12 @@ while (($#)); do
     --solvers) solvers="$2"; shift 2 ;;
     --mesh-dir) mesh="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
+    --table-only) execute=0; shift ;;
     *) echo "rotor_angle_study.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
 mkdir -p "$out"
-if [[ -z "$mesh" ]]; then
+if ((execute)) && [[ -z "$mesh" ]]; then
   mesh="$out/mesh"
   [[ -f "$mesh/zones.json" ]] || nice -n 10 "$build/services/fluid/mesh_tool/flight_mesh" --vehicle "$here/vehicles/isolated_rotor.json" \
     --no-mass-properties --preset coarse --output "$mesh" > "$out/mesh.log"
@@ -42,7 +45,7 @@ for solver in $solvers; do
   esac
   for angle in $angles; do
     run="$out/${solver}_${angle}deg"
-    [[ -f "$run.json" ]] && continue  # done before (remove it to run again)
+    { [[ -f "$run.json" ]] || ((!execute)); } && continue  # done before (remove it to run again), or --table-only
     nice -n 10 "$build/services/fluid/rig/fluid_rig" --mesh-dir "$mesh" --speed 209.7 --revolutions "$revolutions" \
       "${flags[@]}" --inner-iterations "$cap" --residual-drop "$drop" --max-rotor-angle "$angle" \
       --out "$run.json.partial" > "$run.log" 2>&1
