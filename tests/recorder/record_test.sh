@@ -67,7 +67,7 @@ PY
       "$work/r/autopilot.log" || fail "the autopilot did not take the rig's plant: $(cat "$work/r/autopilot.log")"
     grep -q "spin-up 0.002 s to 222.0 rad/s" "$work/r/fluid.log" || fail "the fluid did not spin up to the rig's hover speed"
     # And the bemt flight of the same scenario beside it.
-    grep -E -q "^ +resolved +bemt$" "$work/r/comparison.txt" && grep -E -q "^flight time \[s\] +0.00 +0.00$" "$work/r/comparison.txt" \
+    grep -E -q "^ +paper +resolved +bemt$" "$work/r/comparison.txt" && grep -E -q "^flight time \[s\] +- +0.00 +0.00$" "$work/r/comparison.txt" \
       || fail "no comparison with the bemt flight: $(cat "$work/r/comparison.txt" "$work/r/bemt.log" 2>&1 | tail -20)"
     # Issue 6: a resolved flight resumed from a checkpoint equals the uninterrupted one, bit for
     # bit. The flight of 6 steps saves every 2; the same flight stopped at step 4 is resumed
