@@ -2,7 +2,6 @@
 // counts that follow from the box's geometry and against a random partition's cut.
 #include "cfd/partition.hpp"
 
-#include "cfd/multi_zone.hpp"
 #include "test_support/box_mesh.hpp"
 
 #include <gtest/gtest.h>
@@ -87,25 +86,12 @@ TEST(Partition, ImpossiblePartCountsAreRefused) {
   EXPECT_EQ(partition_cells(mesh, 1), std::vector<int>(2, 0));
 }
 
-// Two zones side by side that meet at non-conforming interface patches, like a rotor zone and
-// the fuselage zone: 6 x 4 x 4 tetrahedra boxes, the second shifted by its length.
-Mesh two_zone_mesh() {
-  BoxPatches left = box_sides(BoundaryKind::slip_wall), right = box_sides(BoundaryKind::slip_wall);
-  left[static_cast<int>(BoxSide::x_max)] = {"interface_left", BoundaryKind::interface};
-  right[static_cast<int>(BoxSide::x_min)] = {"interface_right", BoundaryKind::interface};
-  MeshElements a = box_tetrahedra(6, 4, 4, Vec3(0, 0, 0), Vec3(1.5, 1, 1), left);
-  MeshElements b = box_tetrahedra(5, 3, 3, Vec3(1.5, 0, 0), Vec3(3, 1, 1), right);
-  a.zone_names = {"left"};
-  b.zone_names = {"right"};
-  return build_mesh(join_zone_elements({a, b}));
-}
-
-// Every rank's part of a decomposed mesh: what it owns covers the mesh once; its owned and
+// Every rank's part of a decomposed two-zone mesh (test_support/box_mesh.hpp): what it owns covers the mesh once; its owned and
 // first-layer cells have all their faces, in the global order, with the global geometry bit for
 // bit; zones and patches hold the same cells and faces; what one rank receives from another is
 // exactly what that one sends.
 TEST(Partition, EachRanksPartHoldsItsCellsWholeInTheGlobalOrderAndTheExchangesMatch) {
-  const Mesh g = two_zone_mesh();
+  const Mesh g = two_zone_box_mesh();
   for (int parts : {1, 2, 3, 4}) {
     const std::vector<int> part = partition_cells(g, parts);
     const std::vector<HaloLayers> halos = halo_layers(g, part, parts);

@@ -3,7 +3,6 @@
 // every halo cell holds exactly its owner's value, for the state's width and the gradients'.
 // Runs as many parts as there are ranks (tests/parallel/CMakeLists.txt: 1 to 4).
 #include "cfd/halo_exchange.hpp"
-#include "cfd/multi_zone.hpp"
 #include "test_support/box_mesh.hpp"
 
 #include <gtest/gtest.h>
@@ -26,16 +25,6 @@ int ranks() {
   return n;
 }
 
-Mesh two_zone_mesh() {
-  BoxPatches left = box_sides(BoundaryKind::slip_wall), right = box_sides(BoundaryKind::slip_wall);
-  left[static_cast<int>(BoxSide::x_max)] = {"interface_left", BoundaryKind::interface};
-  right[static_cast<int>(BoxSide::x_min)] = {"interface_right", BoundaryKind::interface};
-  MeshElements a = box_tetrahedra(6, 4, 4, Vec3(0, 0, 0), Vec3(1.5, 1, 1), left);
-  MeshElements b = box_tetrahedra(5, 3, 3, Vec3(1.5, 0, 0), Vec3(3, 1, 1), right);
-  a.zone_names = {"left"};
-  b.zone_names = {"right"};
-  return build_mesh(join_zone_elements({a, b}));
-}
 
 // A value no other cell or component shares, irrational in its bits.
 double value_of(Index global_cell, int component) {
@@ -43,7 +32,7 @@ double value_of(Index global_cell, int component) {
 }
 
 void expect_exchange_fills_the_halo(int width) {
-  const Mesh g = two_zone_mesh();
+  const Mesh g = two_zone_box_mesh();
   const std::vector<int> part = partition_cells(g, ranks());
   const MeshPart p = extract_part(g, part, ranks(), rank());
   std::vector<double> values(static_cast<std::size_t>(p.mesh.cell_count()) * width,
@@ -78,7 +67,7 @@ TEST(HaloExchange, HaloCellsGetTheirOwnersStateBitForBit) { expect_exchange_fill
 TEST(HaloExchange, HaloCellsGetTheirOwnersGradientsBitForBit) { expect_exchange_fills_the_halo(15); }
 
 TEST(HaloExchange, AnExchangeMustFinishBeforeTheNextStarts) {
-  const Mesh g = two_zone_mesh();
+  const Mesh g = two_zone_box_mesh();
   const MeshPart p = extract_part(g, partition_cells(g, ranks()), ranks(), rank());
   std::vector<double> values(static_cast<std::size_t>(p.mesh.cell_count()) * 5, 1.0);
   HaloExchange exchange(MPI_COMM_WORLD, p, 5);

@@ -3,6 +3,7 @@
 #include "test_support/box_mesh.hpp"
 
 #include "cfd/mesh_check.hpp"
+#include "cfd/multi_zone.hpp"
 
 #include <Eigen/Geometry>
 
@@ -170,6 +171,17 @@ MeshElements box_tetrahedra(int nx, int ny, int nz, const Vec3& lo, const Vec3& 
       }
   add_box_boundary_faces(lattice, elements);
   return elements;
+}
+
+Mesh two_zone_box_mesh() {
+  BoxPatches left = box_sides(BoundaryKind::slip_wall), right = box_sides(BoundaryKind::slip_wall);
+  left[static_cast<int>(BoxSide::x_max)] = {"interface_left", BoundaryKind::interface};
+  right[static_cast<int>(BoxSide::x_min)] = {"interface_right", BoundaryKind::interface};
+  MeshElements a = box_tetrahedra(6, 4, 4, Vec3(0, 0, 0), Vec3(1.5, 1, 1), left);
+  MeshElements b = box_tetrahedra(5, 3, 3, Vec3(1.5, 0, 0), Vec3(3, 1, 1), right);
+  a.zone_names = {"left"};
+  b.zone_names = {"right"};
+  return build_mesh(join_zone_elements({a, b}));
 }
 
 }  // namespace cfd

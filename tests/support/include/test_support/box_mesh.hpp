@@ -35,4 +35,10 @@ MeshElements box_tetrahedra(int nx, int ny, int nz, const Vec3& lo, const Vec3& 
                             const BoxPatches& patches = box_sides(BoundaryKind::slip_wall),
                             TetSplit split = TetSplit::six);
 
+// Two zones side by side that meet at non-conforming interface patches ("interface_left" and
+// "interface_right"), like a rotor zone and the fuselage zone: 6 x 4 x 4 boxes of tetrahedra in
+// [0, 1.5] x [0, 1] x [0, 1] (zone "left") and 5 x 3 x 3 in [1.5, 3] x [0, 1] x [0, 1] (zone
+// "right"), every other side a slip wall.
+Mesh two_zone_box_mesh();
+
 }  // namespace cfd
