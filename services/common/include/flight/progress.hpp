@@ -2,7 +2,7 @@
 // Progress of one long task for the person who waits for it (issue 14 item 5): what is being
 // done, how far (k of N), how long it has taken and how long it will still take. One helper
 // for the three long waits of deploy/flight.sh: flight_mesh's zones, the resolved fluid's
-// spin-up steps and the flight monitor's steps.
+// spin-up steps and the flight monitor's steps; and for replay's messages.
 //   in:  the work done so far (in the task's units, of a known total) and a detail to show
 //   out: lines on file descriptors, each in its own mode:
 //        terminal  one line rewritten in place ("\r" text "\033[K"), at most every 0.5 s; the

@@ -2,12 +2,12 @@
 
 #include "recording/flight_topics.hpp"
 #include "flight/cdr.hpp"
+#include "flight/progress.hpp"
 #include "service/service.hpp"
 
 #include <cstdio>
 #include <thread>
 #include <tuple>
-#include <unistd.h>
 
 namespace flight::replay {
 namespace {
@@ -43,24 +43,6 @@ void wait_for_acknowledgments(std::map<std::uint16_t, Publisher>& publishers) {
     p.unacknowledged = 0;
   }
 }
-
-class Progress {
- public:
-  explicit Progress(bool enabled) : enabled_(enabled), tty_(isatty(2)) {}
-  void update(std::size_t done, std::size_t total, double sim_time, bool final) {
-    if (!enabled_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (!final && now - last_ < std::chrono::seconds(1)) return;
-    last_ = now;
-    std::fprintf(stderr, "%sreplay: t = %7.2f s  %zu/%zu messages  %3.0f%%%s", tty_ ? "\r" : "", sim_time, done,
-                 total, total ? 100.0 * static_cast<double>(done) / static_cast<double>(total) : 100.0,
-                 tty_ && !final ? "" : "\n");
-  }
-
- private:
-  bool enabled_, tty_;
-  std::chrono::steady_clock::time_point last_{};
-};
 
 }  // namespace
 
@@ -103,9 +85,10 @@ std::uint64_t run(const ReplayOptions& o, bus::Participant& participant) {
     bus::wait_for_matches(requirements, o.match_timeout, "replay");
   }
 
-  Progress progress(o.progress);
   std::uint64_t written = 0;
   do {
+    // One task per pass over the recording (--loop replays it again), on stderr (flight/progress.hpp).
+    Progress progress({"replay", "message", static_cast<double>(selected.size())}, {progress_output(2, !o.progress)});
     const auto wall_start = std::chrono::steady_clock::now();
     const std::uint64_t log_start = selected.empty() ? 0 : r.messages[selected.front()].log_time;
     double sim_time = 0.0;
@@ -121,8 +104,11 @@ std::uint64_t run(const ReplayOptions& o, bus::Participant& participant) {
       if (++p.unacknowledged >= acknowledge_every) wait_for_acknowledgments(publishers);
       const mcap::Schema* schema = r.schema(r.channel(m.channel_id)->schema_id);
       if (auto t = schema ? recording::simulation_time(schema->name, m.data) : std::nullopt) sim_time = *t;
-      progress.update(n + 1, selected.size(), sim_time, n + 1 == selected.size());
+      char detail[32];
+      std::snprintf(detail, sizeof detail, "t = %.2f s", sim_time);
+      progress.update(static_cast<double>(n + 1), detail);
     }
+    if (!service::stop_requested()) progress.finish();
   } while (o.loop && !service::stop_requested());
   wait_for_acknowledgments(publishers);
   return written;
