@@ -98,7 +98,7 @@ RigRun run_at(const Vehicle& vehicle, const Scenario& scenario, const RigOptions
   run.speed_rad_s = speed;
   run.time_step_s = o.time_step_s > 0.0 ? o.time_step_s : scenario.time_step_s;
   const double dt = run.time_step_s;
-  const int steps_per_revolution = std::max(1, static_cast<int>(std::lround(2.0 * std::numbers::pi / speed / dt)));
+  const int steps_per_revolution = static_cast<int>(resolved::steps_per_revolution(speed, dt));
   const long time_cap_steps = std::lround(o.max_time_s / dt);
   const long revolution_cap_steps = static_cast<long>(o.max_revolutions) * steps_per_revolution;
   const long max_steps = o.fixed_revolutions > 0 ? static_cast<long>(o.fixed_revolutions) * steps_per_revolution

@@ -143,7 +143,7 @@ class RevolutionLift {
  public:
   RevolutionLift(double speed_rad_s, double dt_s)
       : speed_rad_s_(speed_rad_s),
-        steps_per_revolution_(std::max(1L, std::lround(2.0 * std::numbers::pi / (speed_rad_s * dt_s)))) {}
+        steps_per_revolution_(steps_per_revolution(speed_rad_s, dt_s)) {}
 
   // One step at the hover speed.
   void add(double lift_N) {

@@ -2,8 +2,10 @@
 
 #include "resolved/settling.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -85,6 +87,10 @@ void require(bool ok, const std::string& what) {
 }
 
 }  // namespace
+
+long steps_per_revolution(double speed_rad_s, double dt_s) {
+  return std::max(1L, std::lround(2.0 * std::numbers::pi / speed_rad_s / dt_s));
+}
 
 Asymptote estimate_asymptote(std::span<const double> means, const SettlingOptions& o) {
   require(o.window >= 4, "window: expected at least 4 revolution means (3 fitted parameters and one more), found " +

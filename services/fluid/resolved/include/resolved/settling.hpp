@@ -52,6 +52,10 @@ struct Asymptote {
   bool settled = false;      // uncertainty <= tolerance * |value|
 };
 
+// Time steps of dt_s in one revolution at speed_rad_s, rounded, at least 1: the length of the
+// revolutions whose means are fitted (the rig's runs and the spin-up's hold).
+long steps_per_revolution(double speed_rad_s, double dt_s);
+
 // Throws std::invalid_argument for options out of range (window < 4, tolerance <= 0, ...).
 Asymptote estimate_asymptote(std::span<const double> means, const SettlingOptions& options = {});
 
