@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
   const auto t1 = std::chrono::steady_clock::now();
   double interface_s = 0.0;
   for (int n = 0; n < steps; ++n) {
-    const fluid::AeroLoads l = flow.step(still, speeds, scenario.time_step_s);
+    const fluid::AeroLoads l = flow.step(still, speeds, scenario.time_step_s).total;
     interface_s += flow.last_interface_update_s();
     double thrust = 0.0;
     for (double t : l.rotor_thrust_N) thrust += t;
@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
                  l.rotor_shaft_torque_Nm[0], flow.last_step().sub_steps, flow.last_inner_iterations(),
                  flow.last_residual_initial(), flow.last_residual_final());
   }
-  const fluid::AeroLoads last = flow.loads(Eigen::Quaterniond::Identity());
+  const fluid::AeroLoads last = flow.loads(Eigen::Quaterniond::Identity()).total;
   std::fprintf(stderr, "rotor thrust [N] / shaft torque [N m]:");
   for (std::size_t i = 0; i < last.rotor_thrust_N.size(); ++i)
     std::fprintf(stderr, " %s %.1f/%.1f", vehicle.rotors[i].name.c_str(), last.rotor_thrust_N[i], last.rotor_shaft_torque_Nm[i]);

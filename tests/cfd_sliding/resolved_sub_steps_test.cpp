@@ -5,13 +5,11 @@
 // dt (the split computes dt_s / n as the caller does, and the solver cannot tell who called).
 // Also: the sub-step rule, a checkpoint taken between steps of different n, and 1 against 2
 // threads.
-#include "geometry/mesh_presets.hpp"
-#include "geometry/vehicle_geometry.hpp"
-#include "geometry/zone_manifest.hpp"
 #include "flight/scenario.hpp"
 #include "flight/vehicle.hpp"
 #include "resolved/flow_checkpoint.hpp"
 #include "resolved/resolved_flow.hpp"
+#include "tiny_rotor_mesh.hpp"
 
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -27,26 +25,8 @@ namespace {
 using flight::resolved::ResolvedFlow;
 using flight::resolved::ResolvedOptions;
 
-const char* const vehicle_file = FLIGHT_VEHICLES_DIR "/isolated_rotor.json";
-
-// The isolated rotor meshed as fluid_rig's test meshes it (tests/rig/rig_test.sh: a few
-// thousand cells), into a folder of its own per test (each test is its own process).
-std::string tiny_rotor_mesh(const std::string& name) {
-  const flight::Vehicle vehicle = flight::load_vehicle(vehicle_file, flight::RotorCountRule::one_to_eight);
-  cfd::MeshPreset preset = cfd::mesh_preset("coarse");
-  preset.sizes.blade_m = 0.06;
-  preset.sizes.hub_m = 0.06;
-  preset.sizes.rotor_zone_m = 0.15;
-  preset.sizes.farfield_m = 10.0;
-  const std::string dir = CFD_SLIDING_WORK_DIR "/" + name;
-  std::filesystem::create_directories(dir);
-  for (const std::string& zone : cfd::zone_names(vehicle)) cfd::mesh_zone(vehicle, preset, zone, dir + "/" + zone + ".msh");
-  cfd::write_zone_manifest(dir + "/" + cfd::zone_manifest_file, cfd::make_zone_manifest(vehicle, vehicle_file, preset));
-  return dir;
-}
-
 struct Rig {
-  flight::Vehicle vehicle = flight::load_vehicle(vehicle_file, flight::RotorCountRule::one_to_eight);
+  flight::Vehicle vehicle = flight::load_vehicle(tiny_rotor_vehicle_file, flight::RotorCountRule::one_to_eight);
   flight::Scenario scenario = flight::load_scenario(FLIGHT_SCENARIOS_DIR "/hover.json");
   ResolvedOptions options;
   explicit Rig(const std::string& mesh_dir, double max_angle_deg) {
@@ -110,12 +90,12 @@ TEST(ResolvedSubSteps, BusStepsOfNFluidStepsEqualTheFluidStepsTakenOneByOneBitFo
   const fluid::BodyMotion still;
   for (std::size_t k = 0; k < bus_speeds.size(); ++k) {
     const std::vector<double> speed{bus_speeds[k]};
-    const fluid::AeroLoads a = split.step(still, speed, dt);
+    const fluid::AeroLoads a = split.step(still, speed, dt).total;
     EXPECT_EQ(split.last_step().sub_steps, expected_sub_steps[k]) << "bus step " << k;
     int iterations = 0;
     fluid::AeroLoads b;
     for (int i = 0; i < expected_sub_steps[k]; ++i) {
-      b = by_hand.step(still, speed, dt / expected_sub_steps[k]);
+      b = by_hand.step(still, speed, dt / expected_sub_steps[k]).total;
       EXPECT_EQ(by_hand.last_step().sub_steps, 1);
       iterations += by_hand.last_inner_iterations();
     }

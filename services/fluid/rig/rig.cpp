@@ -22,12 +22,12 @@ enum Part : std::size_t { thrust, torque, blade_thrust, blade_torque, part_count
 struct Revolutions {
   explicit Revolutions(std::size_t rotors) : sum(rotors, std::array<double, part_count>{}), means(rotors) {}
 
-  void add(const fluid::AeroLoads& loads, const std::vector<resolved::RotorThrustTorque>& blades) {
+  void add(const resolved::WallLoads& loads) {
     for (std::size_t i = 0; i < sum.size(); ++i) {
-      sum[i][thrust] += loads.rotor_thrust_N[i];
-      sum[i][torque] += loads.rotor_shaft_torque_Nm[i];
-      sum[i][blade_thrust] += blades[i].thrust_N;
-      sum[i][blade_torque] += blades[i].shaft_torque_Nm;
+      sum[i][thrust] += loads.total.rotor_thrust_N[i];
+      sum[i][torque] += loads.total.rotor_shaft_torque_Nm[i];
+      sum[i][blade_thrust] += loads.rotor_parts[i].blades.thrust_N;
+      sum[i][blade_torque] += loads.rotor_parts[i].blades.shaft_torque_Nm;
     }
   }
   void close(int steps) {
@@ -73,7 +73,7 @@ void ramp_up(resolved::ResolvedFlow& flow, const fluid::BodyMotion& held, std::s
              long ramp_steps, double dt) {
   for (long n = 1; n <= ramp_steps; ++n) {
     const std::vector<double> speeds(rotors, speed * static_cast<double>(n) / static_cast<double>(ramp_steps));
-    const fluid::AeroLoads loads = flow.step(held, speeds, dt);
+    const fluid::AeroLoads loads = flow.step(held, speeds, dt).total;
     if (n == ramp_steps)
       std::fprintf(stderr, "rig: %.1f rad/s ramp of %ld steps (%.3f s) done: thrust %.1f N\n", speed, ramp_steps,
                    static_cast<double>(ramp_steps) * dt, loads.rotor_thrust_N[0]);
@@ -113,8 +113,7 @@ RigRun run_at(const Vehicle& vehicle, const Scenario& scenario, const RigOptions
   Revolutions revolutions(rotors);
   const auto start = std::chrono::steady_clock::now();
   for (long n = 1; n <= max_steps; ++n) {
-    const fluid::AeroLoads loads = flow.step(held, speeds, dt);
-    revolutions.add(loads, flow.blade_loads());  // every step's line: ResolvedOptions::log_steps
+    revolutions.add(flow.step(held, speeds, dt));  // every step's line: ResolvedOptions::log_steps
     if (n % steps_per_revolution != 0) continue;
     revolutions.close(steps_per_revolution);
     ++run.revolutions;

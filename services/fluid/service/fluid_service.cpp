@@ -54,7 +54,7 @@ class ResolvedFidelity : public Fidelity {
     dt_s_ = scenario.time_step_s;
   }
   fluid::AeroLoads compute(const fluid::BodyMotion& motion, std::span<const double> speeds, double) override {
-    return flow_.step(motion, speeds, dt_s_);
+    return flow_.step(motion, speeds, dt_s_).total;
   }
   const char* name() const override { return "resolved"; }
   // The flow (field, BDF2 history, zone angles) goes into a binary file beside the checkpoint.

@@ -38,32 +38,26 @@ RotorThrustTorque thrust_and_shaft_torque(const RotorAxis& rotor, const Eigen::V
   return {force_N.dot(rotor.axis), -about_hub.dot(rotor.axis) * rotor.spin};
 }
 
-std::vector<RotorThrustTorque> blade_loads(const cfd::Solver& solver, const std::vector<WallPatch>& walls,
-                                           const std::vector<RotorAxis>& rotors, const ReferenceScales& scales) {
-  std::vector<Eigen::Vector3d> force(rotors.size(), Eigen::Vector3d::Zero()), torque = force;
-  for (const WallPatch& wall : walls) {
-    if (wall.role != cfd::PatchRole::blades || wall.component < 0 ||
-        static_cast<std::size_t>(wall.component) >= rotors.size())
-      continue;
-    const cfd::PatchLoads l = gauge_loads(solver, wall.patch);
-    force[static_cast<std::size_t>(wall.component)] += l.force * scales.force_N();
-    torque[static_cast<std::size_t>(wall.component)] += l.torque * scales.torque_Nm();
-  }
-  std::vector<RotorThrustTorque> out;
-  for (std::size_t i = 0; i < rotors.size(); ++i) out.push_back(thrust_and_shaft_torque(rotors[i], force[i], torque[i]));
-  return out;
-}
+namespace {
+// A rotor's force and torque about the origin [N, N m] (body frame), summed over some of its walls.
+struct ForceTorque {
+  Eigen::Vector3d force_N = Eigen::Vector3d::Zero();
+  Eigen::Vector3d torque_Nm = Eigen::Vector3d::Zero();
+};
+}  // namespace
 
-fluid::AeroLoads split_loads(const cfd::Solver& solver, const std::vector<WallPatch>& walls,
-                             const std::vector<RotorAxis>& rotor_axes, const ReferenceScales& scales,
-                             const Eigen::Quaterniond& orientation) {
+WallLoads split_loads(const cfd::Solver& solver, const std::vector<WallPatch>& walls,
+                      const std::vector<RotorAxis>& rotor_axes, const ReferenceScales& scales,
+                      const Eigen::Quaterniond& orientation) {
   const std::size_t rotors = rotor_axes.size();
-  fluid::AeroLoads out;
+  WallLoads result;
+  fluid::AeroLoads& out = result.total;
   out.rotor_force_world.assign(rotors, Eigen::Vector3d::Zero());
   out.rotor_torque_body.assign(rotors, Eigen::Vector3d::Zero());
   out.rotor_thrust_N.assign(rotors, 0.0);
   out.rotor_shaft_torque_Nm.assign(rotors, 0.0);
   std::vector<Eigen::Vector3d> rotor_force_body(rotors, Eigen::Vector3d::Zero());
+  std::vector<ForceTorque> blades(rotors), hub(rotors);  // beside the rotor's sums, which do not use them
   Eigen::Vector3d fuselage_force_body = Eigen::Vector3d::Zero();
   for (const WallPatch& wall : walls) {
     const cfd::PatchLoads l = gauge_loads(solver, wall.patch);
@@ -74,8 +68,12 @@ fluid::AeroLoads split_loads(const cfd::Solver& solver, const std::vector<WallPa
       out.fuselage_torque_body += torque;
       continue;
     }
-    rotor_force_body[static_cast<std::size_t>(wall.component)] += force;
-    out.rotor_torque_body[static_cast<std::size_t>(wall.component)] += torque;
+    const auto i = static_cast<std::size_t>(wall.component);
+    rotor_force_body[i] += force;
+    out.rotor_torque_body[i] += torque;
+    ForceTorque& part = wall.role == cfd::PatchRole::blades ? blades[i] : hub[i];
+    part.force_N += force;
+    part.torque_Nm += torque;
   }
   Eigen::Vector3d force_body = fuselage_force_body;
   out.torque_body = out.fuselage_torque_body;
@@ -87,10 +85,12 @@ fluid::AeroLoads split_loads(const cfd::Solver& solver, const std::vector<WallPa
     out.rotor_force_world[i] = orientation * rotor_force_body[i];
     force_body += rotor_force_body[i];
     out.torque_body += out.rotor_torque_body[i];
+    result.rotor_parts.push_back({thrust_and_shaft_torque(rotor, blades[i].force_N, blades[i].torque_Nm),
+                                  thrust_and_shaft_torque(rotor, hub[i].force_N, hub[i].torque_Nm)});
   }
   out.force_world = orientation * force_body;
   out.fuselage_force_world = orientation * fuselage_force_body;
-  return out;
+  return result;
 }
 
 }  // namespace flight::resolved

@@ -184,7 +184,7 @@ void ResolvedFlow::spin_up(double speed_rad_s, double duration_s, double dt_s) {
     // Linear ramp over the first half, then the hover speed.
     const double fraction = std::min(1.0, 2.0 * static_cast<double>(n + 1) / static_cast<double>(steps));
     std::fill(speeds.begin(), speeds.end(), fraction * speed_rad_s);
-    const fluid::AeroLoads l = step(still, speeds, dt_s);
+    const fluid::AeroLoads l = step(still, speeds, dt_s).total;
     progress.update(static_cast<double>(n + 1), spin_up_detail(fraction * speed_rad_s, l.force_world.y()));
     if (fraction == 1.0) lift.add(l.force_world.y());
     done = n + 1;
@@ -210,8 +210,8 @@ std::string ResolvedFlow::spin_up_detail(double speed_rad_s, double lift_N) cons
   return text;
 }
 
-fluid::AeroLoads ResolvedFlow::step(const fluid::BodyMotion& motion, std::span<const double> rotor_speed_rad_s,
-                                    double dt_s) {
+WallLoads ResolvedFlow::step(const fluid::BodyMotion& motion, std::span<const double> rotor_speed_rad_s,
+                             double dt_s) {
   const double t = scales_.time_s();
   std::vector<double> zone_speed(rotor_speed_rad_s.size());
   for (std::size_t i = 0; i < rotor_speed_rad_s.size(); ++i)
@@ -227,11 +227,11 @@ fluid::AeroLoads ResolvedFlow::step(const fluid::BodyMotion& motion, std::span<c
   last_ = StepConvergence{};
   for (int i = 0; i < n; ++i) last_.add(parts_->solver.step(sub_step));
   last_sub_step_ = sub_step;
-  const fluid::AeroLoads l = loads(motion.orientation);
+  const WallLoads l = loads(motion.orientation);
   if (!spinning_up_) {
     ++steps_;  // flight steps: the snapshot cadence counts from the release
     summary_.add(last_);
-    if (options_.log_steps) log_step(l);
+    if (options_.log_steps) log_step(l.total);
     write_snapshot_if_due();
   }
   return l;
@@ -246,12 +246,8 @@ void ResolvedFlow::log_step(const fluid::AeroLoads& l) const {
                thrust);
 }
 
-fluid::AeroLoads ResolvedFlow::loads(const Eigen::Quaterniond& orientation) const {
+WallLoads ResolvedFlow::loads(const Eigen::Quaterniond& orientation) const {
   return split_loads(parts_->solver, parts_->walls, parts_->rotors, scales_, orientation);
-}
-
-std::vector<RotorThrustTorque> ResolvedFlow::blade_loads() const {
-  return resolved::blade_loads(parts_->solver, parts_->walls, parts_->rotors, scales_);
 }
 
 void ResolvedFlow::save(const std::string& path) const {

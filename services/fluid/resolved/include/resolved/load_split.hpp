@@ -5,7 +5,8 @@
 // hub of rotor i are rotor i, every other wall the fuselage), in SI; each rotor's thrust along
 // its axis and the shaft torque about its hub that resists its spin.
 //   in:  the solver's wall fluxes, the mesh's wall patches with their components, the rotors
-//   out: fluid::AeroLoads (forces in world axes by the orientation, torques in body axes)
+//   out: fluid::AeroLoads (forces in world axes by the orientation, torques in body axes), and
+//        each rotor's thrust and shaft torque of its blades and of its hub apart
 
 #include "cfd/solver.hpp"
 #include "fluid/loads.hpp"
@@ -52,14 +53,24 @@ struct RotorThrustTorque {
 RotorThrustTorque thrust_and_shaft_torque(const RotorAxis& rotor, const Eigen::Vector3d& force_N,
                                           const Eigen::Vector3d& torque_about_origin_Nm);
 
-// Each rotor's blades alone, without its hub column (whose flat ends, where no airframe covers
-// them, carry the pressure difference across the disc): what a rotor test measures on the
-// blades, beside the rotor's loads of split_loads (blades and hub).
-std::vector<RotorThrustTorque> blade_loads(const cfd::Solver& solver, const std::vector<WallPatch>& walls,
-                                           const std::vector<RotorAxis>& rotors, const ReferenceScales& scales);
+// One rotor's loads by the roles of its walls: its blades alone (what a rotor test measures on
+// the blades) and its hub column, whose flat ends, where no airframe covers them, carry the
+// pressure difference across the disc.
+struct RotorPartLoads {
+  RotorThrustTorque blades;
+  RotorThrustTorque hub;
+};
 
-fluid::AeroLoads split_loads(const cfd::Solver& solver, const std::vector<WallPatch>& walls,
-                             const std::vector<RotorAxis>& rotors, const ReferenceScales& scales,
-                             const Eigen::Quaterniond& orientation);
+// The loads of every wall in one pass over the walls, in their order: the total split into the
+// fuselage and each rotor (blades and hub, as the flight sees the rotor), and each rotor's blades
+// and hub apart. The total's sums run over the patches in that order whatever their roles, so
+// they do not depend on the split; blades + hub equals each rotor's total to round-off.
+struct WallLoads {
+  fluid::AeroLoads total;
+  std::vector<RotorPartLoads> rotor_parts;  // per rotor
+};
+WallLoads split_loads(const cfd::Solver& solver, const std::vector<WallPatch>& walls,
+                      const std::vector<RotorAxis>& rotors, const ReferenceScales& scales,
+                      const Eigen::Quaterniond& orientation);
 
 }  // namespace flight::resolved

@@ -6,7 +6,7 @@
 // pressure integrals over the walls (resolved/load_split.hpp): nothing else carries the
 // vehicle. No DDS: the fluid service, fluid_rig and bench_resolved drive it.
 //   in:  per step the vehicle's motion and the rotor speeds [rad/s]
-//   out: fluid::AeroLoads [N, N m]; inner iterations and residuals; snapshots; flow checkpoints
+//   out: fluid::AeroLoads [N, N m] (and each rotor's blades and hub apart); inner iterations and residuals; snapshots; flow checkpoints
 //
 // Units: the solver is non-dimensional (resolved/reference_scales.hpp).
 //
@@ -75,12 +75,11 @@ class ResolvedFlow {
   // Holds the vehicle still and spins the rotors up to speed_rad_s (release, above).
   void spin_up(double speed_rad_s, double duration_s, double dt_s);
   // Advances the flow by the bus step dt (in fluid sub-steps: above) with the vehicle's motion
-  // and the rotor speeds [rad/s] held over it, and returns the wall pressure loads at its end.
-  fluid::AeroLoads step(const fluid::BodyMotion& motion, std::span<const double> rotor_speed_rad_s, double dt_s);
+  // and the rotor speeds [rad/s] held over it, and returns the wall pressure loads at its end:
+  // the total, and each rotor's blades and hub apart (resolved/load_split.hpp), from one pass.
+  WallLoads step(const fluid::BodyMotion& motion, std::span<const double> rotor_speed_rad_s, double dt_s);
   // Loads of the current flow (motion only rotates the forces into world axes).
-  fluid::AeroLoads loads(const Eigen::Quaterniond& orientation) const;
-  // Each rotor's blades alone, its hub column left out (resolved/load_split.hpp).
-  std::vector<RotorThrustTorque> blade_loads() const;
+  WallLoads loads(const Eigen::Quaterniond& orientation) const;
 
   // The flow to a binary file and back, for checkpoints (resolved/flow_checkpoint.hpp);
   // restore refuses a file of another mesh.
