@@ -40,8 +40,9 @@ std::string tiny_mesh() {
   return mesh.dir;
 }
 
-// Spins up with the given settling hold and returns the physical time flown [s] and stderr.
-std::pair<double, std::string> spin_up(double settle_s) {
+// Spins up for duration_s with the given settling hold and returns the physical time flown [s]
+// and stderr.
+std::pair<double, std::string> spin_up(double settle_s, double duration_s = 0.004) {
   const flight::Vehicle vehicle =
       flight::load_vehicle(source_dir + "/vehicles/isolated_rotor.json", flight::RotorCountRule::one_to_eight);
   const flight::Scenario scenario = flight::load_scenario(source_dir + "/scenarios/hover.json");
@@ -51,7 +52,7 @@ std::pair<double, std::string> spin_up(double settle_s) {
   options.spin_up_settle_s = settle_s;
   flight::resolved::ResolvedFlow flow(vehicle, scenario, options);
   testing::internal::CaptureStderr();
-  flow.spin_up(190.0, 0.004, 0.001);
+  flow.spin_up(190.0, duration_s, 0.001);
   return {flow.time_s(), testing::internal::GetCapturedStderr()};
 }
 
@@ -68,6 +69,15 @@ TEST(SpinUp, SettlingHoldEndsAtItsCapWhenTheLiftHasNotSettled) {
   EXPECT_NE(said.find("released after 0.007 s (0.003 s of hold beyond the planned 0.004 s), at the cap of the "
                       "settling hold, the lift NOT settled"),
             std::string::npos) << said;
+}
+
+// 0.1 s at 1 ms: the ramp's 50 steps reach 190 rad/s at the 50th, and the 51 steps at it hold
+// one revolution of 33 steps (2 pi / (190 rad/s * 1 ms) = 33.07), not two.
+TEST(SpinUp, LogsTheLiftOfEveryWholeRevolutionAtTheHoverSpeed) {
+  const auto [time_s, said] = spin_up(0.0, 0.1);
+  EXPECT_NEAR(time_s, 0.1, 1e-9);
+  EXPECT_NE(said.find("fluid: spin-up revolution 1 at 190 rad/s: lift "), std::string::npos) << said;
+  EXPECT_EQ(said.find("spin-up revolution 2 "), std::string::npos) << said;
 }
 
 }  // namespace

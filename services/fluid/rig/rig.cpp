@@ -17,30 +17,18 @@ namespace {
 // What the rig averages over each revolution, per rotor.
 enum Part : std::size_t { thrust, torque, blade_thrust, blade_torque, part_count };
 
-// Each rotor's loads summed over the steps of the revolution under way, and every finished
-// revolution's means.
-struct Revolutions {
-  explicit Revolutions(std::size_t rotors) : sum(rotors, std::array<double, part_count>{}), means(rotors) {}
+// One step's values of what the rig averages, rotor i's parts at i * part_count + Part.
+std::vector<double> rig_signals(const resolved::WallLoads& loads) {
+  std::vector<double> values;
+  for (std::size_t i = 0; i < loads.rotor_parts.size(); ++i)
+    values.insert(values.end(), {loads.total.rotor_thrust_N[i], loads.total.rotor_shaft_torque_Nm[i],
+                                 loads.rotor_parts[i].blades.thrust_N, loads.rotor_parts[i].blades.shaft_torque_Nm});
+  return values;
+}
 
-  void add(const resolved::WallLoads& loads) {
-    for (std::size_t i = 0; i < sum.size(); ++i) {
-      sum[i][thrust] += loads.total.rotor_thrust_N[i];
-      sum[i][torque] += loads.total.rotor_shaft_torque_Nm[i];
-      sum[i][blade_thrust] += loads.rotor_parts[i].blades.thrust_N;
-      sum[i][blade_torque] += loads.rotor_parts[i].blades.shaft_torque_Nm;
-    }
-  }
-  void close(int steps) {
-    for (std::size_t i = 0; i < sum.size(); ++i)
-      for (std::size_t p = 0; p < part_count; ++p) {
-        means[i][p].push_back(sum[i][p] / steps);
-        sum[i][p] = 0.0;
-      }
-  }
-
-  std::vector<std::array<double, part_count>> sum;
-  std::vector<std::array<std::vector<double>, part_count>> means;  // [rotor][part][revolution]
-};
+const std::vector<double>& means_of(const resolved::RevolutionMeans& r, std::size_t rotor, Part p) {
+  return r.means(rotor * part_count + p);
+}
 
 SettledLoad settle(const std::vector<double>& means, const resolved::SettlingOptions& o) {
   const resolved::Asymptote a = resolved::estimate_asymptote(means, o);
@@ -49,21 +37,21 @@ SettledLoad settle(const std::vector<double>& means, const resolved::SettlingOpt
 
 // Every rotor's settled loads from the revolutions so far; settled when all thrusts and
 // torques are (the blades' parts are reported, not judged).
-void summarise(RigRun& run, const Revolutions& r, const RigOptions& o) {
-  run.rotors.assign(r.means.size(), {});
+void summarise(RigRun& run, const resolved::RevolutionMeans& r, std::size_t rotors, const RigOptions& o) {
+  run.rotors.assign(rotors, {});
   run.settled = run.revolutions >= o.min_revolutions;
-  for (std::size_t i = 0; i < r.means.size(); ++i) {
+  for (std::size_t i = 0; i < rotors; ++i) {
     RotorMeans& m = run.rotors[i];
-    m.thrust = settle(r.means[i][thrust], o.settling);
-    m.torque = settle(r.means[i][torque], o.settling);
-    m.blade_thrust = settle(r.means[i][blade_thrust], o.settling);
-    m.blade_torque = settle(r.means[i][blade_torque], o.settling);
+    m.thrust = settle(means_of(r, i, thrust), o.settling);
+    m.torque = settle(means_of(r, i, torque), o.settling);
+    m.blade_thrust = settle(means_of(r, i, blade_thrust), o.settling);
+    m.blade_torque = settle(means_of(r, i, blade_torque), o.settling);
     m.thrust_N = m.thrust.value;
     m.shaft_torque_Nm = m.torque.value;
     run.settled = run.settled && m.thrust.settled && m.torque.settled;
   }
-  run.revolution_mean_thrust_N = r.means[0][thrust];
-  run.revolution_mean_torque_Nm = r.means[0][torque];
+  run.revolution_mean_thrust_N = means_of(r, 0, thrust);
+  run.revolution_mean_torque_Nm = means_of(r, 0, torque);
   const std::vector<double>& t = run.revolution_mean_thrust_N;
   if (t.size() >= 2) run.last_change = std::abs(t.back() - t[t.size() - 2]) / std::max(std::abs(t.back()), 1e-9);
 }
@@ -110,14 +98,13 @@ RigRun run_at(const Vehicle& vehicle, const Scenario& scenario, const RigOptions
   run.ramp_s = static_cast<double>(ramp_steps) * dt;
   ramp_up(flow, held, rotors, speed, ramp_steps, dt);
 
-  Revolutions revolutions(rotors);
+  resolved::RevolutionMeans revolutions(rotors * part_count, steps_per_revolution);
   const auto start = std::chrono::steady_clock::now();
   for (long n = 1; n <= max_steps; ++n) {
-    revolutions.add(flow.step(held, speeds, dt));  // every step's line: ResolvedOptions::log_steps
-    if (n % steps_per_revolution != 0) continue;
-    revolutions.close(steps_per_revolution);
+    // (a line per step, if asked, comes from the flow: ResolvedOptions::log_steps)
+    if (!revolutions.add(rig_signals(flow.step(held, speeds, dt)))) continue;
     ++run.revolutions;
-    summarise(run, revolutions, o);
+    summarise(run, revolutions, rotors, o);
     run.simulated_s = run.ramp_s + static_cast<double>(n) * dt;
     log_revolution(run, n, max_steps, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     if (o.fixed_revolutions > 0) {

@@ -138,22 +138,19 @@ double ResolvedFlow::time_s() const { return parts_->solver.time() * scales_.tim
 namespace {
 
 // The spin-up's lift [N] (vertical force of the held vehicle) averaged over each revolution at
-// the hover speed, and the limit those means approach (resolved/settling.hpp), on stderr.
+// the hover speed (RevolutionMeans), and the limit those means approach (resolved/settling.hpp),
+// on stderr.
 class RevolutionLift {
  public:
   RevolutionLift(double speed_rad_s, double dt_s)
-      : speed_rad_s_(speed_rad_s),
-        steps_per_revolution_(steps_per_revolution(speed_rad_s, dt_s)) {}
+      : speed_rad_s_(speed_rad_s), means_(1, steps_per_revolution(speed_rad_s, dt_s)) {}
 
   // One step at the hover speed.
   void add(double lift_N) {
-    sum_N_ += lift_N;
-    if (++steps_ % steps_per_revolution_ != 0) return;
-    means_N_.push_back(sum_N_ / static_cast<double>(steps_per_revolution_));
-    sum_N_ = 0.0;
-    limit_ = estimate_asymptote(means_N_);
-    std::fprintf(stderr, "fluid: spin-up revolution %zu at %.0f rad/s: lift %.0f N, its limit %.0f +- %.0f N (%s)\n",
-                 means_N_.size(), speed_rad_s_, limit_.last, limit_.value, limit_.uncertainty,
+    if (!means_.add(std::span<const double>(&lift_N, 1))) return;
+    limit_ = estimate_asymptote(means_.means(0));
+    std::fprintf(stderr, "fluid: spin-up revolution %ld at %.0f rad/s: lift %.0f N, its limit %.0f +- %.0f N (%s)\n",
+                 means_.revolutions(), speed_rad_s_, limit_.last, limit_.value, limit_.uncertainty,
                  limit_.settled ? "settled" : "not settled");
   }
   bool settled() const { return limit_.settled; }
@@ -161,10 +158,7 @@ class RevolutionLift {
 
  private:
   double speed_rad_s_;
-  long steps_per_revolution_;
-  long steps_ = 0;
-  double sum_N_ = 0.0;
-  std::vector<double> means_N_;
+  RevolutionMeans means_;  // [N]
   Asymptote limit_{.uncertainty = std::numeric_limits<double>::infinity()};
 };
 

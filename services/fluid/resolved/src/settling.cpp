@@ -92,6 +92,28 @@ long steps_per_revolution(double speed_rad_s, double dt_s) {
   return std::max(1L, std::lround(2.0 * std::numbers::pi / speed_rad_s / dt_s));
 }
 
+RevolutionMeans::RevolutionMeans(std::size_t signals, long steps_per_revolution)
+    : steps_per_revolution_(steps_per_revolution), sums_(signals, 0.0), means_(signals) {
+  if (signals < 1) throw std::invalid_argument("RevolutionMeans: expected at least one signal");
+  if (steps_per_revolution < 1)
+    throw std::invalid_argument("RevolutionMeans: expected at least 1 step per revolution, found " +
+                                std::to_string(steps_per_revolution));
+}
+
+bool RevolutionMeans::add(std::span<const double> values) {
+  if (values.size() != sums_.size())
+    throw std::invalid_argument("RevolutionMeans::add: expected " + std::to_string(sums_.size()) +
+                                " values (one per signal), found " + std::to_string(values.size()));
+  for (std::size_t i = 0; i < sums_.size(); ++i) sums_[i] += values[i];
+  if (++steps_ < steps_per_revolution_) return false;
+  for (std::size_t i = 0; i < sums_.size(); ++i) {
+    means_[i].push_back(sums_[i] / static_cast<double>(steps_per_revolution_));
+    sums_[i] = 0.0;
+  }
+  steps_ = 0;
+  return true;
+}
+
 Asymptote estimate_asymptote(std::span<const double> means, const SettlingOptions& o) {
   require(o.window >= 4, "window: expected at least 4 revolution means (3 fitted parameters and one more), found " +
                              std::to_string(o.window));

@@ -7,7 +7,8 @@
 // revolution when a "changed by under 1 % from the last revolution" rule stopped it. Here a
 // run is settled when the limit x_inf itself is known to a tolerance, not when the means have
 // slowed down. fluid_rig stops on it and reports x_inf; the resolved flow's spin-up logs it.
-//   in:  the revolution means [any unit], oldest first; SettlingOptions
+//   in:  the revolution means [any unit], oldest first (RevolutionMeans makes them from each
+//        step's values); SettlingOptions
 //   out: Asymptote: x_inf, its uncertainty (same unit), r, the last mean
 //
 // The fit, over the last `window` means y_0..y_{N-1} (differences d_k = y_{k+1} - y_k):
@@ -31,7 +32,9 @@
 // -largest_ratio (differences alternating without decay: noise about a plateau) is taken as
 // -largest_ratio, which puts x_inf in the middle of the alternation.
 
+#include <cstddef>
 #include <span>
+#include <vector>
 
 namespace flight::resolved {
 
@@ -55,6 +58,27 @@ struct Asymptote {
 // Time steps of dt_s in one revolution at speed_rad_s, rounded, at least 1: the length of the
 // revolutions whose means are fitted (the rig's runs and the spin-up's hold).
 long steps_per_revolution(double speed_rad_s, double dt_s);
+
+// The revolution means of a few signals (the rig's thrusts and torques per rotor, the spin-up's
+// lift): each step's values summed, and every steps_per_revolution steps the revolution closed,
+// each signal's sum over it divided by the steps and appended to its means.
+class RevolutionMeans {
+ public:
+  // Throws std::invalid_argument for no signals or steps_per_revolution < 1.
+  RevolutionMeans(std::size_t signals, long steps_per_revolution);
+  // One step's values, one per signal (std::invalid_argument for another count); true when the
+  // step closed a revolution.
+  bool add(std::span<const double> values);
+  long revolutions() const { return static_cast<long>(means_.front().size()); }
+  // The signal's means of the revolutions closed so far, oldest first.
+  const std::vector<double>& means(std::size_t signal) const { return means_.at(signal); }
+
+ private:
+  long steps_per_revolution_;
+  long steps_ = 0;                          // in the revolution under way
+  std::vector<double> sums_;                // per signal, over the revolution under way
+  std::vector<std::vector<double>> means_;  // [signal][revolution]
+};
 
 // Throws std::invalid_argument for options out of range (window < 4, tolerance <= 0, ...).
 Asymptote estimate_asymptote(std::span<const double> means, const SettlingOptions& options = {});
