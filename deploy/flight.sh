@@ -310,15 +310,13 @@ if [[ "$fidelity" == resolved ]]; then
   mesh_dir="${mesh_dir:-$here/meshes/sd03-$mesh_preset}"
   if [[ ! -f "$mesh_dir/zones.json" ]]; then  # the zone manifest, written last by flight_mesh
     say "making the $mesh_preset meshes in $mesh_dir (flight_mesh, once)"
-    # Its table goes to mesh.log; its progress per zone and its errors to the terminal (stderr).
+    # Its table goes to mesh.log; its progress per zone and its errors to the terminal (stderr),
+    # or with --quiet no progress and its errors in mesh.log too (stderr to fd 1, the log).
     mesh_flags=(--vehicle "$here/vehicles/sd03.json" --preset "$mesh_preset" --output "$mesh_dir")
-    if [[ $quiet == 1 ]]; then
-      "$build/services/fluid/mesh_tool/flight_mesh" "${mesh_flags[@]}" --no-progress > "$out/mesh.log" 2>&1 \
-        || { echo "flight.sh: flight_mesh failed, see $out/mesh.log" >&2; exit 2; }
-    else
-      "$build/services/fluid/mesh_tool/flight_mesh" "${mesh_flags[@]}" > "$out/mesh.log" \
-        || { echo "flight.sh: flight_mesh failed (above; its table in $out/mesh.log)" >&2; exit 2; }
-    fi
+    mesh_errors=2 mesh_failed="flight_mesh failed (above; its table in $out/mesh.log)"
+    [[ $quiet == 0 ]] || { mesh_flags+=(--no-progress); mesh_errors=1; mesh_failed="flight_mesh failed, see $out/mesh.log"; }
+    "$build/services/fluid/mesh_tool/flight_mesh" "${mesh_flags[@]}" > "$out/mesh.log" 2>&"$mesh_errors" \
+      || { echo "flight.sh: $mesh_failed" >&2; exit 2; }
   fi
   fluid_flags+=(--mesh-dir "$mesh_dir")
   if (( snapshot_every > 0 )); then fluid_flags+=(--snapshot-dir "$out/snapshots" --snapshot-every "$snapshot_every"); fi
