@@ -7,6 +7,7 @@
 # trace is the hop-by-hop breakdown of a step (bench/lockstep/lockstep_trace.sh).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$here/deploy/mesh_cache.sh"
 only=""
 [[ "${1:-}" == "--only" ]] && only="$2"
 "$here/deploy/setup.sh" --quiet
@@ -31,6 +32,7 @@ run solver "$build/bench/cfd/bench_solver"
 # at 3, and the turning flight's estimated time (flight.sh's 1 s spin-up included).
 if [[ -z "$only" || "$only" == resolved ]]; then
   mesh="$here/meshes/sd03-coarse"
+  ! stale_mesh_cache "$mesh" || rm -rf "$mesh"
   [[ -f "$mesh/zones.json" ]] || "$build/services/fluid/mesh_tool/flight_mesh" --vehicle "$here/vehicles/sd03.json" \
     --preset coarse --output "$mesh" >&2
   run resolved "$build/bench/resolved/bench_resolved" "$mesh" 20 1 1.0

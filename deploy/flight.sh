@@ -83,6 +83,7 @@
 # A second Ctrl-C kills every service at once.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$here/deploy/mesh_cache.sh"
 build="${FLIGHT_BUILD_DIR:-$here/build}"
 
 # Stop signals (see above). Until the services run there is nothing to end: flight.sh exits.
@@ -307,7 +308,14 @@ fi
 
 # The resolved fidelity's meshes, made once per vehicle and preset.
 if [[ "$fidelity" == resolved ]]; then
-  mesh_dir="${mesh_dir:-$here/meshes/sd03-$mesh_preset}"
+  if [[ -z "$mesh_dir" ]]; then
+    mesh_dir="$here/meshes/sd03-$mesh_preset"
+    # Cached meshes of an older blade geometry are made again (the fluid refuses them).
+    if stale_mesh_cache "$mesh_dir"; then
+      say "the meshes in $mesh_dir are of an older blade geometry: making them again"
+      rm -rf "$mesh_dir"
+    fi
+  fi
   if [[ ! -f "$mesh_dir/zones.json" ]]; then  # the zone manifest, written last by flight_mesh
     say "making the $mesh_preset meshes in $mesh_dir (flight_mesh, once)"
     # Its table goes to mesh.log; its progress per zone and its errors to the terminal (stderr),

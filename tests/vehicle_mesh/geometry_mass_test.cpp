@@ -96,9 +96,11 @@ TEST(GeometryMassProperties, IsolatedRotorOccIntegralsAgreeWithItsTetrahedra) {
       flight::load_vehicle(isolated_rotor_path, flight::RotorCountRule::one_to_eight);
   const cfd::GeometryOptions options;
   const flight::MassProperties occ = cfd::geometry_mass_properties(vehicle, options);
-  // Blades and hub column only (the file's solids are stand-ins swallowed by the hub).
+  // Blades and hub column only (the file's solids are stand-ins swallowed by the hub). The
+  // blades are curved (spline sections), which straight-sided tetrahedra approach at about
+  // h^1.6: inertia 1.2 % off at 2 cm, 0.4 % at 1 cm, under 1 % from about 1 cm on.
   const flight::MassProperties tets = cfd::tetrahedra_mass_properties(
-      cfd::mesh_airframe_solid(vehicle, options, 0.02), vehicle.mass_kg);
+      cfd::mesh_airframe_solid(vehicle, options, 0.007), vehicle.mass_kg);
   expect_same(tets, occ, 0.01);
   EXPECT_DOUBLE_EQ(occ.mass_kg, vehicle.mass_kg);
 }

@@ -107,6 +107,31 @@ TEST(ZoneManifest, RefusesAMissingFileAndAnUnknownRoleNamingFileAndKey) {
   std::filesystem::remove(path);
 }
 
+// Meshes of the polygon blades (manifests before 2026-12-21, without "blade_sections") are
+// refused with what to do, so that nobody flies their sliver cells unknowingly.
+TEST(ZoneManifest, RefusesTheManifestOfAnOlderBladeGeometrySayingToMeshAgain) {
+  const flight::Vehicle vehicle = flight::load_vehicle(sd03);
+  const std::string path = temporary("old_blades.json");
+  write_zone_manifest(path, make_zone_manifest(vehicle, sd03, mesh_preset("coarse")));
+  EXPECT_NO_THROW(read_zone_manifest(path));
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string key = "\"blade_sections\": \"splines\",";
+  ASSERT_NE(text.find(key), std::string::npos) << text;
+  text.erase(text.find(key), key.size());
+  std::ofstream(path) << text;
+  try {
+    read_zone_manifest(path);
+    FAIL() << "a manifest of the polygon blades was accepted";
+  } catch (const flight::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path), std::string::npos) << what;
+    EXPECT_NE(what.find("blade_sections"), std::string::npos) << what;
+    EXPECT_NE(what.find("flight_mesh --output"), std::string::npos) << what;
+  }
+  std::filesystem::remove(path);
+}
+
 TEST(MeshPresets, TheCoarsePresetOfThePresetsFileIsTheDefaultGeometryAndSizes) {
   const MeshPreset coarse = mesh_preset("coarse");
   const GeometryOptions g;

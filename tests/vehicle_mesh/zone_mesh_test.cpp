@@ -1,6 +1,7 @@
 // Zones meshed by cfd::mesh_zone and read back with cfd::read_gmsh into a cfd::Mesh (the
 // builder refuses non-positive volumes and open cells). One geometry per test (process).
 
+#include <cstdio>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -134,6 +135,43 @@ TEST(IsolatedRotorZone, MeshesIntoAValidMeshWithBladesHubAndInterface) {
       pi * height_m * (zone_radius_m * zone_radius_m - prop.hub_radius_m * prop.hub_radius_m) -
       prop.blade_count * blade_m3;
   EXPECT_NEAR(total_volume_m3(mesh), fluid_m3, 0.005 * fluid_m3);
+}
+
+// Shape of a tetrahedron: 6 sqrt(2) V / l_rms^3, 1 for the regular one, 0 for a flat one (a
+// sliver: four nodes near a plane, whose volume vanishes while its edges do not).
+double tetrahedron_shape(const cfd::Mesh& mesh, cfd::Index cell) {
+  const cfd::Index* node = &mesh.cell_node[mesh.cell_node_offset[cell]];
+  double squared_edges = 0.0;
+  for (int a = 0; a < 4; ++a)
+    for (int b = a + 1; b < 4; ++b)
+      squared_edges += (mesh.node_position[node[b]] - mesh.node_position[node[a]]).squaredNorm();
+  const double rms_edge = std::sqrt(squared_edges / 6.0);
+  return 6.0 * std::sqrt(2.0) * mesh.cell_volume[cell] / (rms_edge * rms_edge * rms_edge);
+}
+
+// The blade sections' smooth sides leave Gmsh no short edges to honour, so no sliver forms at
+// the leading and trailing edges, the root or the tip. The ruled polygon loft of before
+// (2026-12-21) failed both bounds: shape 1e-4 (43 cells under 0.01), smallest cell 1e-6 of the
+// median (2.4e-12 m^3), and those cells held the largest residuals of the rotor's inner iterations.
+TEST(IsolatedRotorZone, HasNoSliverTetrahedra) {
+  const cfd::Mesh mesh = coarse_zone_mesh(any_rotor_count(isolated_rotor_path), "rotor_0");
+  std::vector<double> volumes = mesh.cell_volume;
+  std::nth_element(volumes.begin(), volumes.begin() + volumes.size() / 2, volumes.end());
+  const double median_m3 = volumes[volumes.size() / 2];
+  double worst_shape = 1.0, smallest_m3 = median_m3;
+  int under_a_tenth = 0;
+  for (cfd::Index c = 0; c < mesh.cell_count(); ++c) {
+    ASSERT_EQ(mesh.cell_type[c], cfd::CellType::tetrahedron);
+    const double shape = tetrahedron_shape(mesh, c);
+    worst_shape = std::min(worst_shape, shape);
+    smallest_m3 = std::min(smallest_m3, mesh.cell_volume[c]);
+    under_a_tenth += shape < 0.1;
+  }
+  std::printf("rotor_0: %d cells, worst shape %.4f, %d under 0.1, smallest cell %.3g m^3 (median %.3g)\n",
+              static_cast<int>(mesh.cell_count()), worst_shape, under_a_tenth, smallest_m3, median_m3);
+  EXPECT_GT(worst_shape, 0.02);
+  EXPECT_LT(under_a_tenth, mesh.cell_count() / 500);
+  EXPECT_GT(smallest_m3, 1e-3 * median_m3);
 }
 
 // The isolated rotor turns about +y (spin +1): blade 0 lies along +x and moves towards -z, so

@@ -176,14 +176,24 @@ std::vector<Eigen::Vector3d> station_points(const std::vector<Eigen::Vector2d>& 
   return points;
 }
 
-int add_polygon_wire(const std::vector<Eigen::Vector3d>& points) {
-  std::vector<int> point_tags, line_tags;
+// One section as two interpolating splines through the section points: trailing edge over the
+// suction side to the leading edge, and back over the pressure side. A polygon of straight
+// lines (as before 2026-12-21) makes every segment its own curve and, lofted, every segment x
+// span interval its own narrow face; Gmsh must put a mesh edge on each, so the cosine-clustered
+// segments at the leading and trailing edges (1.4 mm at the coarse tip) forced tetrahedra of
+// 1e-12 m^3 beside 25 mm ones, and those slivers kept the inner iterations from converging.
+// Smooth sides leave one sharp edge (the trailing edge) and two faces per blade side.
+int add_section_wire(const std::vector<Eigen::Vector3d>& points) {
+  std::vector<int> point_tags;
   for (const Eigen::Vector3d& p : points)
     point_tags.push_back(gmsh::model::occ::addPoint(p.x(), p.y(), p.z()));
-  for (std::size_t i = 0; i < point_tags.size(); ++i)
-    line_tags.push_back(
-        gmsh::model::occ::addLine(point_tags[i], point_tags[(i + 1) % point_tags.size()]));
-  return gmsh::model::occ::addWire(line_tags);
+  // points: trailing edge, suction side, leading edge at the middle, pressure side.
+  const std::size_t leading_edge = point_tags.size() / 2;
+  std::vector<int> suction(point_tags.begin(), point_tags.begin() + leading_edge + 1);
+  std::vector<int> pressure(point_tags.begin() + leading_edge, point_tags.end());
+  pressure.push_back(point_tags.front());
+  return gmsh::model::occ::addWire(
+      {gmsh::model::occ::addSpline(suction), gmsh::model::occ::addSpline(pressure)});
 }
 
 struct BladeStation {
@@ -222,9 +232,9 @@ int add_blade(const Vehicle& vehicle, const Rotor& rotor, const Eigen::Vector3d&
   std::vector<int> wires;
   for (const BladeStation& s : blade_stations(propeller, unit, options))
     wires.push_back(
-        add_polygon_wire(station_points(unit, frame, hub_m, s.radius_m, s.chord_m, s.pitch_rad)));
+        add_section_wire(station_points(unit, frame, hub_m, s.radius_m, s.chord_m, s.pitch_rad)));
   DimTags out;
-  gmsh::model::occ::addThruSections(wires, out, -1, /*makeSolid=*/true, /*makeRuled=*/true);
+  gmsh::model::occ::addThruSections(wires, out, -1, /*makeSolid=*/true, /*makeRuled=*/false);
   const auto tags = volume_tags(out);
   if (tags.size() != 1)
     throw std::runtime_error(vehicle.source_file + ": rotor \"" + rotor.name +

@@ -14,6 +14,10 @@
 namespace cfd {
 namespace {
 
+// How the blades were lofted (vehicle_geometry.hpp): written to and required of every manifest,
+// so that meshes of an older geometry are made again rather than flown.
+constexpr const char* blade_sections = "splines";
+
 constexpr const char* role_names[] = {"farfield", "fuselage", "blades", "hub", "interface"};
 
 const char* role_name(PatchRole role) { return role_names[static_cast<int>(role)]; }
@@ -159,7 +163,7 @@ void write_zone_manifest(const std::string& path, const ZoneManifest& m) {
       {"description", "zone meshes of flight_mesh: which vehicle, preset and geometry made them, where each "
                       "rotor zone lies (body frame, m), what every patch is (geometry/zone_manifest.hpp)"},
       {"vehicle_file", m.vehicle_file}, {"vehicle_name", m.vehicle_name}, {"preset", m.preset},
-      {"geometry", to_json(m.geometry)}, {"sizes", to_json(m.sizes)}, {"zones", zones}, {"patches", patches}};
+      {"blade_sections", blade_sections}, {"geometry", to_json(m.geometry)}, {"sizes", to_json(m.sizes)}, {"zones", zones}, {"patches", patches}};
   flight::write_file_atomically(path, document.dump(2) + "\n");
 }
 
@@ -173,6 +177,12 @@ ZoneManifest read_zone_manifest(const std::string& path) {
   m.vehicle_file = root.string("vehicle_file");
   m.vehicle_name = root.string("vehicle_name");
   m.preset = root.string("preset");
+  // Manifests before 2026-12-21 have no such key: their blades were ruled polygon lofts.
+  if (root.string_or("blade_sections", "polygons") != blade_sections)
+    root.fail("blade_sections", std::string("expected \"") + blade_sections +
+                                    "\": these meshes were made by an older flight_mesh, whose polygon blade "
+                                    "sections left sliver cells (vehicle_geometry.hpp); make them again with "
+                                    "flight_mesh --output " + std::filesystem::path(path).parent_path().string());
   m.geometry = read_geometry_options(root.object("geometry"));
   m.sizes = read_mesh_sizes(root.object("sizes"));
   std::vector<flight::ConfigNode> zones = root.objects("zones", 2, 9);

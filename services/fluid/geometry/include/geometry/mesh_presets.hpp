@@ -13,7 +13,7 @@ namespace cfd {
 // Element sizes at the surfaces. The defaults are the coarse preset's (presets.json holds the
 // same numbers; MeshPresets.TheCoarsePresetOfThePresetsFileIsTheDefaultGeometryAndSizes checks).
 struct MeshSizes {
-  double blade_m = 0.025;      // [m] element size on the blades
+  double blade_m = 0.015;      // [m] element size on the blades
   double hub_m = 0.03;         // [m] on the hub columns
   double rotor_zone_m = 0.14;  // [m] on the rotor zone boundaries (the interfaces)
   double fuselage_m = 0.2;     // [m] on the fuselage
@@ -24,7 +24,7 @@ struct GeometryOptions {
   double zone_radius_factor = 75.0 / 70.0;   // [-] rotor zone radius / propeller radius
   double zone_height_m = 0.3;                // [m] axial extent of an isolated rotor zone
   double farfield_diameter_per_length = 30;  // [-] far-field diameter / reference length L
-  int section_points_per_side = 12;          // [-] polygon intervals per section side
+  int section_points_per_side = 12;          // [-] spline points per section side, less one
   int span_stations = 6;                     // [-] lofted sections from hub radius to tip
 };
 

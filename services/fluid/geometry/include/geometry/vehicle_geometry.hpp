@@ -6,11 +6,14 @@
 // - fuselage: the union of the airframe solids, except the propeller stand-ins (cylinders
 //   coaxial with a rotor hub whose radius is within 10 % of the propeller's: they model the
 //   blades' mass for the simple estimate, the CFD has the real blades);
-// - blades: each blade a solid lofted (ruled, addThruSections) through closed polygonal NACA
-//   four-digit sections at span stations, chord and pitch (collective + twist) linear from the
-//   hub radius to the tip, leading edge towards the direction of rotation, suction side
-//   towards +axis. A smooth (B-spline) loft of the same sections did not mesh in 100 s, the
-//   ruled polygon loft meshes in about a second per rotor zone (DESIGN.md section 5);
+// - blades: each blade a solid lofted (smooth, addThruSections) through NACA four-digit
+//   sections at span stations, each section two interpolating splines (suction and pressure
+//   side) through the cosine-spaced section points with a closed, sharp trailing edge; chord and
+//   pitch (collective + twist) linear from the hub radius to the tip, leading edge towards the
+//   direction of rotation, suction side towards +axis. The loft meshes in about a second per
+//   rotor zone. A ruled loft through the section polygon (until 2026-12-21) made each polygon
+//   segment a face whose short edges forced sliver tetrahedra of 1e-12 m^3 (vehicle_geometry.cpp,
+//   add_section_wire); a single B-spline through the whole section did not mesh in 100 s;
 // - hub: a cylinder of the hub radius along the rotor axis through the whole rotor zone, so
 //   that whatever the airframe has inside a rotor zone (a nacelle, an arm) is replaced there
 //   by this axisymmetric column, which spinning with the zone does not change an inviscid flow;

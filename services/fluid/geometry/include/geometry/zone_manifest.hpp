@@ -4,7 +4,9 @@
 // and rotor), and the folder's zones.json (written by flight_mesh beside the .msh files) says
 // which vehicle, preset and geometry made the meshes, where each rotor zone lies, and what
 // every patch is, so that a reader splits the loads and places the rotating zones from the
-// mesh it read, never from names or from a preset it assumes.
+// mesh it read, never from names or from a preset it assumes. It also says how the blades were
+// lofted ("blade_sections": "splines"); a folder of an older geometry is refused, naming the
+// flight_mesh command that makes it again.
 //   in:  the vehicle and the preset (flight_mesh), or a zones.json (the resolved flow)
 //   out: ZoneManifest; patch names and boundary kinds
 
