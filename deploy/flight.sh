@@ -8,7 +8,7 @@
 #                    [--autopilot-config FILE] [--external-autopilot [CMD]] [--match-timeout S]
 #                    [--secure] [--checkpoint-every STEPS] [--resume] [--supervise]
 #                    [--max-restarts N] [--mesh-preset coarse|medium|paper] [--mesh-dir DIR]
-#                    [--spin-up S] [--inner-iterations N] [--max-rotor-angle DEG] [--snapshot-every STEPS]
+#                    [--spin-up S] [--inner-iterations N] [--max-rotor-angle DEG] [--pseudo-time rk|lusgs] [--snapshot-every STEPS]
 #                    [--rotor-plant FILE|bemt] [--no-compare]
 #
 # --external-autopilot CMD flies with CMD (a shell command line) as the autopilot instead of
@@ -43,9 +43,13 @@
 #
 # --fidelity resolved (the default: the paper's Euler CFD) flies on the meshes in --mesh-dir
 # (default meshes/<vehicle>-<preset>, made with flight_mesh from --mesh-preset, default coarse,
-# if absent) with --inner-iterations pseudo-time iterations per step (default 1) and at most
-# --max-rotor-angle degrees of rotor turn per fluid step (default 0: one fluid step per bus step,
-# 12.7 degrees at hover; the README's rotor angle study says what smaller angles change); the
+# if absent) with --inner-iterations pseudo-time iterations per step (default 1) of the
+# --pseudo-time solver (default rk, the two-stage march; lusgs, the fluid's own default) and at
+# most --max-rotor-angle degrees of rotor turn per fluid step (default 0: one fluid step per bus
+# step, 12.7 degrees at hover). These defaults are the affordable flight of a 2-core machine, not
+# converged steps: the README's rig studies ("Resolved CFD") give what they cost in accuracy and
+# what the converged settings (--pseudo-time lusgs --inner-iterations 20 --max-rotor-angle 3)
+# cost in time. The
 # vehicle is held for --spin-up seconds (default 1.0) while the rotors spin up to the hover speed;
 # --snapshot-every writes field snapshots (VTU/PVD) into OUT/snapshots. The autopilot designs
 # its gains on --rotor-plant (default vehicles/sd03_propeller_rig_coarse.json: K_T, K_A and the
@@ -136,6 +140,7 @@ snapshot_every=0
 spin_up=""
 inner_iterations=""
 max_rotor_angle=""
+pseudo_time=""
 rotor_plant=""
 compare=1
 while (($#)); do
@@ -168,6 +173,7 @@ while (($#)); do
     --spin-up) spin_up="$2"; shift 2 ;;
     --inner-iterations) inner_iterations="$2"; shift 2 ;;
     --max-rotor-angle) max_rotor_angle="$2"; shift 2 ;;
+    --pseudo-time) pseudo_time="$2"; shift 2 ;;
     --rotor-plant) rotor_plant="$2"; shift 2 ;;
     --no-compare) compare=0; shift ;;
     --snapshot-every) snapshot_every="$2"; shift 2 ;;
@@ -182,10 +188,10 @@ scenario="${scenario:-$here/scenarios/turn.json}"
 if [[ "$fidelity" == resolved ]]; then
   rotor_plant="${rotor_plant:-$here/vehicles/sd03_propeller_rig_coarse.json}"
   fluid_flags+=(--spin-up "${spin_up:-1.0}" --inner-iterations "${inner_iterations:-1}"
-               --max-rotor-angle "${max_rotor_angle:-0}")
+               --max-rotor-angle "${max_rotor_angle:-0}" --pseudo-time "${pseudo_time:-rk}")
 else
-  [[ -z "$spin_up$inner_iterations$max_rotor_angle" ]] \
-    || { echo "flight.sh: --spin-up, --inner-iterations and --max-rotor-angle are options of --fidelity resolved" >&2; exit 2; }
+  [[ -z "$spin_up$inner_iterations$max_rotor_angle$pseudo_time" ]] \
+    || { echo "flight.sh: --spin-up, --inner-iterations, --max-rotor-angle and --pseudo-time are options of --fidelity resolved" >&2; exit 2; }
   compare=0
 fi
 [[ "$rotor_plant" == bemt ]] && rotor_plant=""

@@ -39,8 +39,8 @@ if ((execute)) && [[ -z "$mesh" ]]; then
 fi
 for solver in $solvers; do
   case "$solver" in
-    lusgs) flags=(--implicit --cfl 100) ;;
-    rk) flags=(--cfl 1) ;;
+    lusgs) flags=(--pseudo-time lusgs --cfl 100) ;;
+    rk) flags=(--pseudo-time rk --cfl 1) ;;
     *) echo "rotor_angle_study.sh: --solvers: lusgs or rk, got $solver" >&2; exit 2 ;;
   esac
   for angle in $angles; do

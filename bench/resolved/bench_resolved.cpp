@@ -3,10 +3,11 @@
 // estimated wall time of the whole turning flight at that pace. One JSON line of figures on
 // stdout; the steps' loads and residuals on stderr.
 //   bench_resolved MESH_DIR [STEPS=20] [INNER_ITERATIONS=3] [CFL=1] [VEHICLE=vehicles/sd03.json] [SNAPSHOT_DIR]
-//                  [MAX_ROTOR_ANGLE_DEG]
+//                  [MAX_ROTOR_ANGLE_DEG] [PSEUDO_TIME=rk]
 // (with SNAPSHOT_DIR, a field snapshot after the last step; "-" for VEHICLE or SNAPSHOT_DIR keeps
 // the default; MAX_ROTOR_ANGLE_DEG as fluid --max-rotor-angle, 0 = one fluid step per bus step,
-// default ResolvedOptions' own). STEPS count bus steps; INNER_ITERATIONS are per fluid step.
+// default ResolvedOptions' own; PSEUDO_TIME rk, the flight's two-stage march, or lusgs, the
+// library's default). STEPS count bus steps; INNER_ITERATIONS are per fluid step.
 #include "resolved/resolved_flow.hpp"
 
 #include "bemt/bemt_model.hpp"
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
   options.cfl = argc > 4 ? std::atof(argv[4]) : 1.0;
   options.residual_drop = 0.0;  // always the full count of inner iterations
   if (argc > 7) options.max_rotor_angle_deg = std::atof(argv[7]);
+  resolved::choose_pseudo_time_solver(options, argc > 8 ? argv[8] : "rk", /*cfl_given=*/true);
   if (argc > 6 && std::string(argv[6]) != "-") {
     options.snapshot_dir = argv[6];
     options.snapshot_every = steps;

@@ -143,8 +143,7 @@ TEST(ResolvedSubSteps, SubSteppedFlowIsTheSameBitForBitForOneAndTwoThreads) {
     for (const int threads : {1, 2}) {
       Rig rig(mesh, 3.0);
       rig.options.threads = threads;
-      rig.options.implicit = implicit;
-      if (implicit) rig.options.cfl = 100.0;
+      flight::resolved::choose_pseudo_time_solver(rig.options, implicit ? "lusgs" : "rk", /*cfl_given=*/false);
       ResolvedFlow flow(rig.vehicle, rig.scenario, rig.options);
       for (const double speed : bus_speeds) flow.step(fluid::BodyMotion{}, std::vector<double>{speed}, rig.scenario.time_step_s);
       results.push_back(state_of(flow, CFD_SLIDING_WORK_DIR "/sub_steps_threads_" + std::to_string(threads) + ".flow"));

@@ -114,7 +114,10 @@ int main(int argc, char** argv) {
   app.add_option("--cfl", o.resolved.cfl, "pseudo-time CFL number")->capture_default_str();
   app.add_option("--residual-drop", o.resolved.residual_drop, "inner iterations stop when the residual fell by this")
       ->capture_default_str();
-  app.add_flag("--implicit", o.resolved.implicit, "LU-SGS pseudo-time iterations (CFL 50 and more)");
+  std::string pseudo_time = "lusgs";
+  app.add_option("--pseudo-time", pseudo_time,
+                 "pseudo-time solver: lusgs (implicit, CFL 100 unless --cfl) or rk (two-stage, CFL 1 unless --cfl)")
+      ->check(CLI::IsMember({"lusgs", "rk"}))->capture_default_str();
   app.add_option("--max-rotor-angle", o.resolved.max_rotor_angle_deg,
                  "most degrees the rotor turns per fluid step; the scenario's step is split into equal fluid steps "
                  "to keep it (0 = one fluid step per scenario step)")
@@ -122,6 +125,7 @@ int main(int argc, char** argv) {
   app.add_flag("--log-steps", o.resolved.log_steps, "print every step's sub-steps, inner iterations, residuals and loads");
   app.add_option("--out", out_path, "write the results as JSON here");
   CLI11_PARSE(app, argc, argv);
+  resolved::choose_pseudo_time_solver(o.resolved, pseudo_time, app.count("--cfl") > 0);
   if (!free_stream.empty()) o.free_stream_m_s = {free_stream[0], free_stream[1], free_stream[2]};
 
   try {

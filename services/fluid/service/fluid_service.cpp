@@ -103,7 +103,14 @@ void add_resolved_flags(CLI::App& app, resolved::ResolvedOptions& r) {
                  "resolved: most degrees any rotor turns per fluid step; the bus step is split into equal fluid "
                  "steps to keep it (0 = one fluid step per bus step)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
-  app.add_flag("--implicit", r.implicit, "resolved: LU-SGS pseudo-time iterations (CFL 50 and more) instead of two-stage RK");
+  // Runs after --cfl's own callback (CLI11 processes options in the order they were added).
+  app.add_option_function<std::string>(
+         "--pseudo-time",
+         [&app, &r](const std::string& solver) {
+           resolved::choose_pseudo_time_solver(r, solver, app.count("--cfl") > 0);
+         },
+         "resolved: pseudo-time solver, lusgs (implicit, CFL 100 unless --cfl) or rk (two-stage, CFL 1 unless --cfl)")
+      ->check(CLI::IsMember({"lusgs", "rk"}))->default_str("lusgs");
   app.add_flag("--log-steps", r.log_steps, "resolved: a line per step on stderr (sub-steps, inner iterations, residual drop)");
   app.add_option("--snapshot-dir", r.snapshot_dir, "resolved: write field snapshots (VTU/PVD) here");
   app.add_option("--snapshot-every", r.snapshot_every, "resolved: a snapshot every this many steps (0 = none)")

@@ -38,6 +38,17 @@ cfd::SolverConfig solver_config(const ResolvedOptions& options) {
   return c;
 }
 
+}  // namespace
+
+void choose_pseudo_time_solver(ResolvedOptions& options, const std::string& solver, bool cfl_given) {
+  if (solver != "lusgs" && solver != "rk")
+    throw std::invalid_argument("pseudo-time solver \"" + solver + "\": expected lusgs or rk");
+  options.implicit = solver == "lusgs";
+  if (!cfl_given) options.cfl = options.implicit ? 100.0 : 1.0;
+}
+
+namespace {
+
 std::vector<RotorAxis> rotor_axes(const Vehicle& vehicle, const cfd::SlidingMesh& sliding, const ReferenceScales& scales) {
   std::vector<RotorAxis> axes;
   for (std::size_t i = 0; i < vehicle.rotors.size(); ++i)

@@ -44,10 +44,12 @@ struct ResolvedOptions {
   double spin_up_s = 0.1;            // [s] hold and spin-up before release (0: none)
   double spin_up_settle_s = 0.0;     // [s] > 0: the hold goes on, at most this much longer, until
                                      //   the lift's limit is known (resolved/settling.hpp); 0: release as planned
-  int inner_iterations = 3;          // [-] pseudo-time iterations per physical step (at most)
-  double cfl = 1.0;                  // [-] pseudo-time CFL number (the 2-stage march diverged at 5)
+  // The inner iterations' defaults are the converged settings of the rig's studies (README,
+  // "Resolved CFD"): LU-SGS at CFL 100, at most 20 iterations per fluid step, two orders.
+  int inner_iterations = 20;         // [-] pseudo-time iterations per physical step (at most)
+  double cfl = 100.0;                // [-] pseudo-time CFL number (the 2-stage march diverged at 5)
   double residual_drop = 1e-2;       // [-] inner iterations stop when the residual fell by this
-  bool implicit = false;             // LU-SGS pseudo-time iterations (cfd/lusgs.hpp) instead of 2-stage RK
+  bool implicit = true;              // LU-SGS pseudo-time iterations (cfd/lusgs.hpp); false: 2-stage RK
   // [deg] the most any rotor turns in one fluid step; 0: one fluid step per bus step (as before
   // issue 10: 12.7 degrees at 222 rad/s and 1 ms).
   double max_rotor_angle_deg = 3.0;
@@ -57,6 +59,12 @@ struct ResolvedOptions {
   int threads = 0;                   // OpenMP threads, 0 = the default
   int progress_fd = -1;              // the spin-up's progress also on this open file descriptor (-1: log only)
 };
+
+// The pseudo-time solver named on a command line ("lusgs" or "rk"; --pseudo-time of fluid and
+// fluid_rig): sets options.implicit and, unless a CFL was given, that solver's CFL (100 for
+// LU-SGS, 1 for the two-stage march, which diverges above 5). Throws std::invalid_argument naming
+// the choices.
+void choose_pseudo_time_solver(ResolvedOptions& options, const std::string& solver, bool cfl_given);
 
 // Fluid sub-steps of a bus step of dt: the least n >= 1 with max_i |omega_i| dt / n <= max_angle
 // (0: no limit), and, after a previous fluid step of previous_dt (0: none), at least
