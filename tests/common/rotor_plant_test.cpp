@@ -34,14 +34,15 @@ TEST(RotorPlant, HoverSpeedLiesOnTheMeasuredSlopeThroughTheRunsMeanPoint) {
 }
 
 TEST(RotorPlant, TheShippedCoarseRigGivesTheSd03HoverSpeed) {
-  // vehicles/sd03_propeller_rig_coarse.json: 373.59 N at 190 rad/s, 519.40 N at 230 rad/s,
-  // K_T 3.645 N s/rad; 400 kg at 9.80665 m/s^2 on eight rotors is 490.33 N each.
+  // vehicles/sd03_propeller_rig_coarse.json (settled LU-SGS runs, 2026-12-21): 381.34 N at
+  // 190 rad/s, 568.05 N at 230 rad/s, K_T 4.668 N s/rad; 400 kg at 9.80665 m/s^2 on eight rotors
+  // is 490.33 N each.
   const flight::RotorPlant plant =
       flight::load_rotor_plant(std::string(FLIGHT_SOURCE_DIR) + "/vehicles/sd03_propeller_rig_coarse.json",
                                400.0 * 9.80665, 8, 1.225);
-  const double expected = 210.0 + (400.0 * 9.80665 / 8.0 - 0.5 * (373.5949818 + 519.3986911)) / 3.6450927;
+  const double expected = 210.0 + (400.0 * 9.80665 / 8.0 - 0.5 * (381.3350941 + 568.0468742)) / 4.6677945;
   EXPECT_NEAR(plant.hover_speed_rad_s, expected, 1e-5);
-  EXPECT_NEAR(plant.hover_speed_rad_s, 222.0, 0.05);
+  EXPECT_NEAR(plant.hover_speed_rad_s, 213.35, 0.05);
 }
 
 TEST(RotorPlant, RefusesMissingCoefficientsAndAHoverFarOutsideTheRunsNamingFileAndKey) {

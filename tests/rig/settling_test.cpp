@@ -79,8 +79,8 @@ TEST(Settling, SlowGeometricApproachStillFallingIsNotSettledThoughTheOldRuleWas)
 }
 
 TEST(Settling, ThePlantFilesRunAt190RadPerSecondWasNotSettled) {
-  // vehicles/sd03_propeller_rig_coarse.json, runs[0].revolution_mean_thrust_N [N]: stopped by
-  // the old rule (0.78 % from the revolution before) after 26 revolutions.
+  // vehicles/sd03_propeller_rig_coarse.json before 2026-12-21 (polygon blades, 3 RK iterations),
+  // runs[0].revolution_mean_thrust_N [N]: stopped by the old rule (0.78 % from the revolution before) after 26 revolutions.
   const std::vector<double> y{1630.32, 1459.33, 1258.40, 1181.87, 1072.07, 972.74, 888.39, 822.70, 758.09,
                               702.27,  653.92,  611.74,  574.27,  540.69,  510.86, 485.45, 463.53, 444.23,
                               428.35,  414.65,  403.15,  393.63,  386.73,  380.81, 376.50, 373.59};
