@@ -63,6 +63,31 @@ TEST(Partition, MetisBalancesTheCellsAndCutsFarFewerFacesThanChance) {
   }
 }
 
+// The solver's decomposed runs need parts of whole blocks of consecutive cells (cfd/solver.hpp):
+// every block lies in one part, the parts balance within a block of the mean, and the cut stays
+// well below chance (the blocks of the reverse Cuthill-McKee order are compact slabs).
+TEST(Partition, BlockPartitionsKeepEveryBlockWholeAndBalanceWithinABlock) {
+  const Mesh mesh = build_mesh(box_tetrahedra(12, 12, 12, Vec3(0, 0, 0), Vec3(1, 1, 1)));  // 10368 cells
+  const Index block = 256;
+  for (int parts : {2, 3, 4, 7}) {
+    const std::vector<int> part = partition_cell_blocks(mesh, parts, block);
+    ASSERT_EQ(static_cast<Index>(part.size()), mesh.cell_count());
+    for (Index c = 0; c < mesh.cell_count(); ++c)
+      ASSERT_EQ(part[c], part[c / block * block]) << "cell " << c << " left its block, " << parts << " parts";
+    const Decomposition d = describe_decomposition(mesh, part, parts);
+    const double mean = static_cast<double>(mesh.cell_count()) / parts;
+    for (const PartLoad& p : d.parts) {
+      EXPECT_GT(p.owned_cells, 0);
+      EXPECT_LE(p.owned_cells, mean + block) << parts << " parts";
+    }
+    const double random_cut = (1.0 - 1.0 / parts) * mesh.interior_face_count;
+    EXPECT_LT(d.cut_faces, 0.3 * random_cut) << parts << " parts";
+    EXPECT_EQ(partition_cell_blocks(mesh, parts, block), part) << "METIS gave another partition on a second call";
+  }
+  EXPECT_THROW(partition_cell_blocks(mesh, 42, block), std::invalid_argument);  // 10368 cells: 41 blocks, the last short
+  EXPECT_THROW(partition_cell_blocks(mesh, 2, 0), std::invalid_argument);
+}
+
 TEST(Partition, CellsOnSlidingInterfacesWeighMoreAndTheWeightsBalance) {
   BoxPatches patches = box_sides(BoundaryKind::slip_wall);
   patches[static_cast<int>(BoxSide::x_min)] = {"interface_x", BoundaryKind::interface};

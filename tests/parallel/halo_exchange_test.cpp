@@ -5,6 +5,8 @@
 #include "cfd/halo_exchange.hpp"
 #include "test_support/box_mesh.hpp"
 
+#include "mpi_ranks.hpp"
+
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -14,16 +16,8 @@
 namespace cfd {
 namespace {
 
-int rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-int ranks() {
-  int n = 0;
-  MPI_Comm_size(MPI_COMM_WORLD, &n);
-  return n;
-}
+using test::rank;
+using test::ranks;
 
 
 // A value no other cell or component shares, irrational in its bits.
@@ -79,13 +73,3 @@ TEST(HaloExchange, AnExchangeMustFinishBeforeTheNextStarts) {
 
 }  // namespace
 }  // namespace cfd
-
-int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
-  ::testing::InitGoogleTest(&argc, argv);
-  const int failed = RUN_ALL_TESTS();
-  int any = 0;
-  MPI_Allreduce(&failed, &any, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-  MPI_Finalize();
-  return any;
-}

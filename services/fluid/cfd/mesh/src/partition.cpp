@@ -24,6 +24,26 @@ Index face_neighbour_of(const Mesh& mesh, Index f, Index c) {
   return mesh.face_owner[f] == c ? mesh.face_neighbour[f] : mesh.face_owner[f];
 }
 
+// METIS's k-way partition of a graph in CSR form (adjwgt empty: unit edge weights), with a
+// fixed seed so that the same graph gives the same parts on every call; `what` names the
+// caller and the graph in the error.
+std::vector<idx_t> metis_parts(std::vector<idx_t>& xadj, std::vector<idx_t>& adjncy, std::vector<idx_t>& vwgt,
+                               std::vector<idx_t>& adjwgt, int parts, const std::string& what) {
+  idx_t vertex_count = static_cast<idx_t>(vwgt.size()), constraints = 1, part_count = parts, cut = 0;
+  idx_t options[METIS_NOPTIONS];
+  METIS_SetDefaultOptions(options);
+  options[METIS_OPTION_SEED] = 1;  // the same partition every run
+  std::vector<idx_t> part(vwgt.size());
+  const int status =
+      METIS_PartGraphKway(&vertex_count, &constraints, xadj.data(), adjncy.data(), vwgt.data(), nullptr,
+                          adjwgt.empty() ? nullptr : adjwgt.data(), &part_count, nullptr, nullptr, options, &cut,
+                          part.data());
+  if (status != METIS_OK)
+    throw std::runtime_error(what + ": METIS_PartGraphKway failed (status " + std::to_string(status) + ") for " +
+                             std::to_string(parts) + " parts");
+  return part;
+}
+
 }  // namespace
 
 std::vector<int> partition_cells(const Mesh& mesh, int parts, const PartitionWeights& weights) {
@@ -42,17 +62,51 @@ std::vector<int> partition_cells(const Mesh& mesh, int parts, const PartitionWei
     xadj[c + 1] = static_cast<idx_t>(adjncy.size());
     vwgt[c] = weights.cell + (on_interface[c] ? weights.interface_cell : 0);
   }
-  idx_t vertex_count = cells, constraints = 1, part_count = parts, cut = 0;
-  idx_t options[METIS_NOPTIONS];
-  METIS_SetDefaultOptions(options);
-  options[METIS_OPTION_SEED] = 1;  // the same partition every run
-  std::vector<idx_t> part(static_cast<std::size_t>(cells));
-  const int status = METIS_PartGraphKway(&vertex_count, &constraints, xadj.data(), adjncy.data(), vwgt.data(), nullptr,
-                                         nullptr, &part_count, nullptr, nullptr, options, &cut, part.data());
-  if (status != METIS_OK)
-    throw std::runtime_error("partition_cells: METIS_PartGraphKway failed (status " + std::to_string(status) + ") for " +
-                             std::to_string(parts) + " parts of " + std::to_string(cells) + " cells");
+  std::vector<idx_t> no_edge_weights;
+  const std::vector<idx_t> part = metis_parts(xadj, adjncy, vwgt, no_edge_weights, parts,
+                                              "partition_cells (" + std::to_string(cells) + " cells)");
   return {part.begin(), part.end()};
+}
+
+std::vector<int> partition_cell_blocks(const Mesh& mesh, int parts, Index block_size, const PartitionWeights& weights) {
+  const Index cells = mesh.cell_count();
+  if (block_size < 1) throw std::invalid_argument("partition_cell_blocks: block_size " + std::to_string(block_size));
+  const Index blocks = (cells + block_size - 1) / block_size;
+  if (parts < 1 || parts > blocks)
+    throw std::invalid_argument("partition_cell_blocks: " + std::to_string(parts) + " parts for a mesh of " +
+                                std::to_string(blocks) + " blocks of " + std::to_string(block_size) + " cells (" +
+                                std::to_string(cells) + " cells)");
+  if (parts == 1) return std::vector<int>(static_cast<std::size_t>(cells), 0);
+  // The block graph in METIS's CSR form: per block, its neighbour blocks ascending with the
+  // number of faces to each (a map per block keeps the order fixed).
+  std::vector<std::vector<std::pair<idx_t, idx_t>>> links(static_cast<std::size_t>(blocks));
+  for (Index f = 0; f < mesh.interior_face_count; ++f) {
+    const Index a = mesh.face_owner[f] / block_size, b = mesh.face_neighbour[f] / block_size;
+    if (a == b) continue;
+    for (const auto& [from, to] : {std::pair{a, b}, std::pair{b, a}}) {
+      auto& list = links[from];
+      const auto it = std::lower_bound(list.begin(), list.end(), std::pair<idx_t, idx_t>(static_cast<idx_t>(to), 0));
+      if (it != list.end() && it->first == to)
+        ++it->second;
+      else
+        list.insert(it, {static_cast<idx_t>(to), 1});
+    }
+  }
+  std::vector<idx_t> xadj{0}, adjncy, adjwgt, vwgt(static_cast<std::size_t>(blocks), 0);
+  for (Index b = 0; b < blocks; ++b) {
+    for (const auto& [to, faces] : links[b]) {
+      adjncy.push_back(to);
+      adjwgt.push_back(faces);
+    }
+    xadj.push_back(static_cast<idx_t>(adjncy.size()));
+  }
+  const std::vector<char> on_interface = cells_on_interfaces(mesh);
+  for (Index c = 0; c < cells; ++c) vwgt[c / block_size] += weights.cell + (on_interface[c] ? weights.interface_cell : 0);
+  const std::vector<idx_t> block_part = metis_parts(xadj, adjncy, vwgt, adjwgt, parts,
+                                                    "partition_cell_blocks (" + std::to_string(blocks) + " blocks)");
+  std::vector<int> part(static_cast<std::size_t>(cells));
+  for (Index c = 0; c < cells; ++c) part[c] = static_cast<int>(block_part[c / block_size]);
+  return part;
 }
 
 Decomposition describe_decomposition(const Mesh& mesh, std::span<const int> part, int parts,

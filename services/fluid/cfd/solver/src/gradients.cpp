@@ -8,7 +8,7 @@
 
 namespace cfd {
 
-CellStencil build_cell_stencil(const Mesh& mesh) {
+CellStencil build_cell_stencil(const Mesh& mesh, std::span<const char> without_gradient) {
   const Index cells = mesh.cell_count();
   const Index faces = mesh.face_count();
   CellStencil stencil;
@@ -51,6 +51,10 @@ CellStencil build_cell_stencil(const Mesh& mesh) {
 
   // Weighted least-squares: M = sum w d d^T, weight_e = M^-1 w_e d_e, w_e = 1/|d_e|^2.
   for (Index c = 0; c < cells; ++c) {
+    if (!without_gradient.empty() && without_gradient[c]) {
+      for (Index e = stencil.offset[c]; e < stencil.offset[c + 1]; ++e) stencil.least_squares_weight[e] = Vec3::Zero();
+      continue;
+    }
     Eigen::Matrix3d normal_matrix = Eigen::Matrix3d::Zero();
     auto offset_of = [&](Index e) {
       const Index other = stencil.other[e];

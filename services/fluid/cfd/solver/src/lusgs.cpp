@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <vector>
 
 namespace cfd {
 
@@ -56,23 +57,33 @@ void sweep_block(const ImplicitOperator& op, std::span<const Conserved> q, std::
   }
 }
 
+void check_options(const LusgsOptions& options) {
+  if (options.block_size < 1) throw std::invalid_argument("LusgsOptions: block_size must be at least 1");
+  if (!(options.omega >= 1.0 && options.omega <= 2.0))
+    throw std::invalid_argument("LusgsOptions: omega must lie in [1, 2]");
+}
+
 }  // namespace
 
 void lusgs_sweeps(const ImplicitOperator& op, std::span<const Conserved> q, std::span<const Primitive> w,
                   std::span<const double> diagonal, std::span<const Conserved> rhs, const LusgsOptions& options,
                   std::span<Conserved> dq) {
+  check_options(options);
   const Index cells = op.mesh.cell_count();
-  if (options.block_size < 1) throw std::invalid_argument("LusgsOptions: block_size must be at least 1");
-  if (!(options.omega >= 1.0 && options.omega <= 2.0))
-    throw std::invalid_argument("LusgsOptions: omega must lie in [1, 2]");
-  const Index block_size = options.block_size;
-  const Index blocks = (cells + block_size - 1) / block_size;
+  std::vector<std::array<Index, 2>> blocks;
+  for (Index first = 0; first < cells; first += options.block_size)
+    blocks.push_back({first, std::min(cells, first + options.block_size)});
+  lusgs_sweeps(op, q, w, diagonal, rhs, options, blocks, dq);
+}
+
+void lusgs_sweeps(const ImplicitOperator& op, std::span<const Conserved> q, std::span<const Primitive> w,
+                  std::span<const double> diagonal, std::span<const Conserved> rhs, const LusgsOptions& options,
+                  std::span<const std::array<Index, 2>> blocks, std::span<Conserved> dq) {
+  check_options(options);
+  const auto count = static_cast<Index>(blocks.size());
 #pragma omp parallel for schedule(static)
-  for (Index block = 0; block < blocks; ++block) {
-    const Index first = block * block_size;
-    const Index end = std::min(cells, first + block_size);
-    sweep_block(op, q, w, diagonal, rhs, options.omega, first, end, dq);
-  }
+  for (Index block = 0; block < count; ++block)
+    sweep_block(op, q, w, diagonal, rhs, options.omega, blocks[block][0], blocks[block][1], dq);
 }
 
 }  // namespace cfd

@@ -11,18 +11,16 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
 namespace cfd {
 
-namespace {
-
-// Cells per block of the fixed-order sums: small enough to balance threads, large enough that
-// the serial sum over blocks costs nothing.
-constexpr Index sum_block_size = 2048;
-
-}  // namespace
+Index decomposition_block_size(const SolverConfig& config) {
+  if (config.pseudo_time_solver != PseudoTimeSolver::lusgs) return config.cell_block_size;
+  return std::lcm(config.cell_block_size, config.lusgs.block_size);
+}
 
 Solver::Solver(const Mesh& mesh, const SolverConfig& config)
     : Solver(mesh, config, [&](const CellStencil&) { return std::make_unique<RigidMotion>(mesh); }) {}
@@ -31,15 +29,24 @@ Solver::Solver(SlidingMesh& sliding, const SolverConfig& config)
     : Solver(sliding.mesh(), config,
              [&](const CellStencil& stencil) { return std::make_unique<SlidingMotion>(sliding, stencil); }) {}
 
-Solver::Solver(const Mesh& mesh, const SolverConfig& config, const MotionFactory& make_motion)
+Solver::Solver(const Mesh& part_mesh, const SolverConfig& config, const SolverPart& part)
+    : Solver(part_mesh, config, [&](const CellStencil&) { return std::make_unique<RigidMotion>(part_mesh); }, &part) {}
+
+Solver::Solver(const Mesh& mesh, const SolverConfig& config, const MotionFactory& make_motion, const SolverPart* part)
     : mesh_(mesh),
       config_(config),
-      stencil_(build_cell_stencil(mesh)),
+      part_(part ? std::optional<SolverPart>(*part) : std::nullopt),
+      global_cell_count_(part ? part->global_cell_count : mesh.cell_count()),
+      stencil_(build_cell_stencil(mesh, second_layer_cells())),
       geometry_(build_face_geometry(mesh)),
       free_stream_(fluid_at_rest()) {
   if (!(config_.cfl > 0.0)) throw std::invalid_argument("SolverConfig: cfl must be positive");
   if (config_.max_inner_iterations < 1 || config_.min_inner_iterations < 1)
     throw std::invalid_argument("SolverConfig: inner iteration counts must be at least 1");
+  if (config_.cell_block_size < 1) throw std::invalid_argument("SolverConfig: cell_block_size must be at least 1");
+  const bool implicit = config_.pseudo_time_solver == PseudoTimeSolver::lusgs;
+  if (implicit && config_.lusgs.block_size < 1)
+    throw std::invalid_argument("LusgsOptions: block_size must be at least 1");
   const Index cells = mesh.cell_count();
   const Index faces = mesh.face_count();
   grid_speed_normal_.assign(faces, 0.0);
@@ -63,10 +70,58 @@ Solver::Solver(const Mesh& mesh, const SolverConfig& config, const MotionFactory
     implicit_dq_.assign(cells, Conserved{});
     implicit_diagonal_.assign(cells, 0.0);
   }
-  block_sum_.assign((cells + sum_block_size - 1) / sum_block_size, 0.0);
+  sum_blocks_ = owned_blocks(config_.cell_block_size);
+  if (implicit)
+    for (const CellBlock& b : owned_blocks(config_.lusgs.block_size)) lusgs_blocks_.push_back({b.first, b.end});
+  block_sum_.assign((global_cell_count_ + config_.cell_block_size - 1) / config_.cell_block_size, 0.0);
 
   motion_ = make_motion(stencil_);
   motion_->refresh(moving_geometry(), false);
+}
+
+std::vector<char> Solver::second_layer_cells() const {
+  if (!part_) return {};
+  const Mesh& m = mesh_;
+  if (part_->owned.size() != static_cast<std::size_t>(m.cell_count()) ||
+      part_->global_cell.size() != static_cast<std::size_t>(m.cell_count()) || part_->coupling == nullptr)
+    throw std::invalid_argument("Solver: a SolverPart needs one owned flag and one global index per cell of the part "
+                                "mesh (" + std::to_string(m.cell_count()) + " cells) and a coupling");
+  std::vector<char> second(part_->owned.size());
+  for (std::size_t c = 0; c < second.size(); ++c) second[c] = part_->owned[c] ? 0 : 1;
+  for (Index f = 0; f < m.interior_face_count; ++f) {
+    const Index a = m.face_owner[f], b = m.face_neighbour[f];
+    if (part_->owned[a]) second[b] = 0;
+    if (part_->owned[b]) second[a] = 0;
+  }
+  return second;
+}
+
+std::vector<Solver::CellBlock> Solver::owned_blocks(Index block_size) const {
+  std::vector<CellBlock> blocks;
+  const Index cells = mesh_.cell_count();
+  if (!part_) {
+    for (Index first = 0, b = 0; first < cells; first += block_size, ++b)
+      blocks.push_back({first, std::min(cells, first + block_size), b});
+    return blocks;
+  }
+  for (Index c = 0; c < cells; ++c) {
+    if (!part_->owned[c]) continue;
+    const Index global = part_->global_cell[c] / block_size;
+    if (blocks.empty() || blocks.back().global != global || blocks.back().end != c)
+      blocks.push_back({c, c + 1, global});
+    else
+      ++blocks.back().end;
+  }
+  for (const CellBlock& b : blocks) {
+    const Index whole = std::min(block_size, global_cell_count_ - b.global * block_size);
+    // (A block split by a halo cell, or over ranks, has a run shorter than the whole block.)
+    if (b.end - b.first != whole)
+      throw std::invalid_argument("Solver: this rank owns " + std::to_string(b.end - b.first) + " cells in a row of the " +
+                                  std::to_string(whole) + " of block " + std::to_string(b.global) + " (blocks of " +
+                                  std::to_string(block_size) + " cells); a decomposed run needs parts of whole blocks "
+                                  "(partition_cell_blocks with decomposition_block_size(config))");
+  }
+  return blocks;
 }
 
 MovingGeometry Solver::moving_geometry() {
@@ -113,7 +168,10 @@ void Solver::restore_flow_state(const FlowState& state) {
 }
 
 void Solver::evaluate_fluxes() {
-  // (MPI: the halo exchange of w_ goes here.)
+  // A decomposed mesh: both halo layers take their owners' primitives (the only exchange).
+  if (part_)
+    part_->coupling->exchange_halo({w_.front().data(), w_.size() * static_cast<std::size_t>(variable_count)},
+                                   variable_count);
   const BoundaryInputs inputs{free_stream_, grid_speed_normal_, face_grid_velocity_};
   compute_boundary_values(mesh_, geometry_, w_, inputs, boundary_w_);
   motion_->interface_ghosts(w_, boundary_w_);
@@ -127,21 +185,22 @@ void Solver::evaluate_fluxes() {
 }
 
 void Solver::choose_global_pseudo_time_step() {
-  const Index cells = mesh_.cell_count();
-  const Index blocks = static_cast<Index>(block_sum_.size());
+  const auto blocks = static_cast<Index>(sum_blocks_.size());
+  std::fill(block_sum_.begin(), block_sum_.end(), std::numeric_limits<double>::infinity());
 #pragma omp parallel for schedule(static)
   for (Index block = 0; block < blocks; ++block) {
     double smallest = std::numeric_limits<double>::infinity();
-    const Index end = std::min(cells, (block + 1) * sum_block_size);
-    for (Index c = block * sum_block_size; c < end; ++c) {
+    const CellBlock& b = sum_blocks_[block];
+    for (Index c = b.first; c < b.end; ++c) {
       double wave_area = 0.0;
       for (Index e = stencil_.offset[c]; e < stencil_.offset[c + 1]; ++e) wave_area += face_wave_area_[stencil_.face[e]];
       motion_->pieces().add_wave_area(c, wave_area);
       smallest = std::min(smallest, config_.cfl * mesh_.cell_volume[c] / wave_area);
     }
-    block_sum_[block] = smallest;
+    block_sum_[b.global] = smallest;
   }
   global_dtau_ = *std::min_element(block_sum_.begin(), block_sum_.end());
+  if (part_) global_dtau_ = part_->coupling->min_over_ranks(global_dtau_);  // a minimum is exact in any order
 }
 
 void Solver::set_rigid_motion(const Vec3& velocity, const Vec3& angular_velocity) {
@@ -171,18 +230,21 @@ Conserved Solver::cell_residual(Index c, double& wave_area) const {
 
 template <class PerCell>
 double Solver::rms_over_cells(PerCell&& per_cell) {
-  const Index cells = mesh_.cell_count();
-  const Index blocks = static_cast<Index>(block_sum_.size());
+  const auto blocks = static_cast<Index>(sum_blocks_.size());
+  if (part_) std::fill(block_sum_.begin(), block_sum_.end(), 0.0);  // other ranks' blocks
 #pragma omp parallel for schedule(static)
   for (Index block = 0; block < blocks; ++block) {
     double sum = 0.0;
-    const Index end = std::min(cells, (block + 1) * sum_block_size);
-    for (Index c = block * sum_block_size; c < end; ++c) sum += per_cell(c);
-    block_sum_[block] = sum;
+    const CellBlock& b = sum_blocks_[block];
+    for (Index c = b.first; c < b.end; ++c) sum += per_cell(c);
+    block_sum_[b.global] = sum;
   }
+  // Each block's sum comes from its one owner (0 from every other rank): the sum over ranks is
+  // that block sum exactly, and every rank adds the same block sums in the same order.
+  if (part_) part_->coupling->sum_over_ranks(block_sum_);
   double total = 0.0;
   for (const double partial : block_sum_) total += partial;  // in block order
-  const double rms = std::sqrt(total / static_cast<double>(cells));
+  const double rms = std::sqrt(total / static_cast<double>(global_cell_count_));
   if (!std::isfinite(rms))
     throw std::runtime_error("Euler solver diverged (non-finite residual) at time " + std::to_string(time_));
   return rms;
@@ -234,23 +296,27 @@ double Solver::implicit_residual(const BackwardDifference& bdf) {
 
 void Solver::implicit_update() {
   const ImplicitOperator op{mesh_, stencil_, geometry_, grid_speed_normal_, face_wave_area_};
-  lusgs_sweeps(op, q_, w_, implicit_diagonal_, implicit_rhs_, config_.lusgs, implicit_dq_);
-  const Index cells = mesh_.cell_count();
+  lusgs_sweeps(op, q_, w_, implicit_diagonal_, implicit_rhs_, config_.lusgs, lusgs_blocks_, implicit_dq_);
+  const auto blocks = static_cast<Index>(sum_blocks_.size());
 #pragma omp parallel for schedule(static)
-  for (Index c = 0; c < cells; ++c) {
-    // A step that would leave the density or the pressure negative is halved until it does
-    // not (a safeguard of the first iterations of an impulsive start; it changes no converged
-    // answer, which is R* = 0 whatever the step).
-    double factor = 1.0;
-    for (int halving = 0; halving < 20; ++halving, factor *= 0.5) {
-      Conserved next;
-      for (int k = 0; k < variable_count; ++k) next[k] = q_[c][k] + factor * implicit_dq_[c][k];
-      const Primitive w = to_primitive(next);
-      if (w[0] > 0.0 && w[4] > 0.0) {
-        q_[c] = next;
-        w_[c] = w;
-        break;
-      }
+  for (Index block = 0; block < blocks; ++block) {
+    for (Index c = sum_blocks_[block].first; c < sum_blocks_[block].end; ++c) update_implicit_cell(c);
+  }
+}
+
+void Solver::update_implicit_cell(Index c) {
+  // A step that would leave the density or the pressure negative is halved until it does
+  // not (a safeguard of the first iterations of an impulsive start; it changes no converged
+  // answer, which is R* = 0 whatever the step).
+  double factor = 1.0;
+  for (int halving = 0; halving < 20; ++halving, factor *= 0.5) {
+    Conserved next;
+    for (int k = 0; k < variable_count; ++k) next[k] = q_[c][k] + factor * implicit_dq_[c][k];
+    const Primitive w = to_primitive(next);
+    if (w[0] > 0.0 && w[4] > 0.0) {
+      q_[c] = next;
+      w_[c] = w;
+      break;
     }
   }
 }
@@ -353,13 +419,18 @@ PatchLoads Solver::patch_loads(std::size_t patch_index, const Vec3& moment_point
     throw std::invalid_argument("patch_loads: patch '" + patch.name + "' is not a wall");
   PatchLoads loads;
   for (Index f = patch.first_face; f < patch.first_face + patch.face_count; ++f) {
-    // The wall flux carries no mass and its momentum part is p_w A n (roe.hpp), so the
-    // momentum flux is the pressure force on the wall.
-    const Vec3 force = (wall_pressure(f) - reference_pressure) * mesh_.face_area_vector[f];
-    loads.force += force;
-    loads.torque += (mesh_.face_centroid[f] - moment_point).cross(force);
+    const PatchLoads face = face_loads(f, moment_point, reference_pressure);
+    loads.force += face.force;
+    loads.torque += face.torque;
   }
   return loads;
+}
+
+PatchLoads Solver::face_loads(Index face, const Vec3& moment_point, double reference_pressure) const {
+  // The wall flux carries no mass and its momentum part is p_w A n (roe.hpp), so the
+  // momentum flux is the pressure force on the wall.
+  const Vec3 force = (wall_pressure(face) - reference_pressure) * mesh_.face_area_vector[face];
+  return PatchLoads{force, (mesh_.face_centroid[face] - moment_point).cross(force)};
 }
 
 std::size_t Solver::bytes_allocated() const {

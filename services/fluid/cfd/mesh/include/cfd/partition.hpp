@@ -33,6 +33,17 @@ struct PartitionWeights {
 // cells, std::runtime_error if METIS fails.
 std::vector<int> partition_cells(const Mesh& mesh, int parts, const PartitionWeights& weights = {});
 
+// The same, but every part made of whole blocks of block_size consecutive cells (in the mesh's
+// order; the last block may be shorter): METIS cuts the graph of the blocks (a block weighs the
+// sum of its cells' weights, two blocks are joined with the number of faces between them). This
+// is what the solver's decomposed runs need to give one rank's bits (cfd/solver.hpp,
+// decomposition_block_size): its sums over cells and its LU-SGS sweeps go by such blocks. The
+// cells are renumbered for locality (cfd/renumber.hpp), so a block is a compact piece of a zone;
+// the price is a coarser balance, within about one block per part. Throws
+// std::invalid_argument for block_size < 1, parts < 1 or more parts than blocks.
+std::vector<int> partition_cell_blocks(const Mesh& mesh, int parts, Index block_size,
+                                       const PartitionWeights& weights = {});
+
 struct PartLoad {
   Index owned_cells = 0;
   std::array<Index, 2> halo_cells{0, 0};  // other parts' cells within one face, and in the second layer

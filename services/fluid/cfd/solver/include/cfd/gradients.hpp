@@ -40,7 +40,10 @@ struct CellStencil {
   static Index boundary_slot_of(Index other) { return -1 - other; }
 };
 
-CellStencil build_cell_stencil(const Mesh& mesh);
+// without_gradient (empty, or one flag per cell): cells whose least-squares weights are left
+// zero, so that their reconstruction is first order: a rank's second halo layer, whose faces it
+// does not all hold (cfd/partition.hpp) and whose states it never updates.
+CellStencil build_cell_stencil(const Mesh& mesh, std::span<const char> without_gradient = {});
 
 struct GradientOptions {
   LimiterKind limiter = LimiterKind::van_albada_smooth;

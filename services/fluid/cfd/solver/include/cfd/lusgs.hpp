@@ -36,6 +36,7 @@
 #include "cfd/physics.hpp"
 #include "cfd/residual.hpp"
 
+#include <array>
 #include <span>
 
 namespace cfd {
@@ -67,5 +68,11 @@ inline double lusgs_diagonal(double volume, double wave_area, double cfl, double
 void lusgs_sweeps(const ImplicitOperator& op, std::span<const Conserved> q, std::span<const Primitive> w,
                   std::span<const double> diagonal, std::span<const Conserved> rhs, const LusgsOptions& options,
                   std::span<Conserved> dq);
+// The same over given blocks of consecutive cells [first, end) (a rank's owned blocks of a
+// decomposed mesh, cfd/solver.hpp): the blocks of block_size cells of the global order that it
+// owns, so that every block is swept as on one rank. Cells outside the blocks keep their dq.
+void lusgs_sweeps(const ImplicitOperator& op, std::span<const Conserved> q, std::span<const Primitive> w,
+                  std::span<const double> diagonal, std::span<const Conserved> rhs, const LusgsOptions& options,
+                  std::span<const std::array<Index, 2>> blocks, std::span<Conserved> dq);
 
 }  // namespace cfd

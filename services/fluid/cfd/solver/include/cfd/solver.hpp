@@ -14,10 +14,18 @@
 //   3. face fluxes (faces)                    4. gather fluxes per cell in the fixed stencil
 //                                                order, stage update, primitives, norms
 // Sums over cells (residual norms) are taken in fixed blocks of cells, then over the blocks in
-// order. For the later MPI decomposition: cells are owned first, halo cells would be appended
-// after them; the one exchange point per stage is before pass 1 (the primitives of the halo
-// cells, with two halo layers so that halo gradients are computed locally); passes 2 and 3 then
-// run over owned cells plus the first halo layer, pass 4 over owned cells.
+// order.
+//
+// On one rank of a decomposed mesh (issue 11; SolverPart below, cfd/partition.hpp's MeshPart,
+// the MPI side in cfd/parallel): the solver holds its owned cells and two halo layers, all in
+// the global order. The one exchange point per evaluation is before pass 1 (the primitives of
+// both halo layers, so that the first layer's gradients and the faces between owned and halo
+// cells are computed locally, from the same inputs as on one rank: the same bits); pass 4 runs
+// over the owned cells only. Nothing else needs fresh halo values: the LU-SGS sweeps couple
+// only cells of one block (block Jacobi between blocks, lusgs.hpp), and a rank owns whole
+// blocks. The parts are made of whole blocks of cell_block_size cells (and of LU-SGS blocks)
+// in the global order, so every sum over cells is the same sum of the same block sums, and
+// every LU-SGS block the same sweep, for any number of ranks: results are identical bit for bit.
 
 #include "cfd/dual_time.hpp"
 #include "cfd/gradients.hpp"
@@ -33,6 +41,7 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -57,6 +66,10 @@ struct SolverConfig {
   LimiterKind limiter = LimiterKind::van_albada_smooth;
   double venkatakrishnan_k = 5.0;
   double entropy_fix = 0.1;           // Harten's delta as a fraction of the sound speed
+  // Cells per block of the fixed-order sums over cells (residual norms): the sum of each block
+  // is taken in cell order, then the block sums in block order. A decomposed run's parts are
+  // whole blocks (decomposition_block_size), which is what keeps its sums those of one rank.
+  Index cell_block_size = 2048;
   // Rieper's LMRoe (roe.hpp). Off by default until it is stable: steady spheres diverged with it
   // under the explicit march (CFL 1 and 2.5) and under LU-SGS (CFL 100), and no resolved
   // flight has been flown with it yet (README, "Resolved CFD").
@@ -79,6 +92,35 @@ struct PatchLoads {
   Vec3 torque = Vec3::Zero();  // [rho c^2 L^3]
 };
 
+// The unit of a decomposition for this configuration [cells]: a part must own whole blocks of
+// this many consecutive cells (in the global order) for the solver to give one rank's bits: the
+// least common multiple of cell_block_size and, with LU-SGS, its block_size.
+Index decomposition_block_size(const SolverConfig& config);
+
+// What couples the ranks of a decomposed mesh, behind an interface so that the solver does not
+// depend on MPI (cfd/parallel implements it with cfd::HaloExchange and collectives). Every
+// call is collective: all ranks make it, in the same order.
+class RankCoupling {
+ public:
+  virtual ~RankCoupling() = default;
+  // The halo cells' entries of `values` (width doubles per local cell) set to their owners'.
+  virtual void exchange_halo(std::span<double> values, int width) = 0;
+  // Every entry replaced by its sum over the ranks (the solver gives each entry nonzero on one
+  // rank only, so the sum is that value, exactly).
+  virtual void sum_over_ranks(std::span<double> values) = 0;
+  virtual double min_over_ranks(double value) = 0;
+};
+
+// One rank's share of a decomposed mesh, for Solver(part_mesh, config, SolverPart): per local
+// cell whether this rank owns it and its global index (ascending: the global order is kept),
+// and the global mesh's cell count. The spans and the coupling must outlive the solver.
+struct SolverPart {
+  std::span<const char> owned;
+  std::span<const Index> global_cell;
+  Index global_cell_count = 0;
+  RankCoupling* coupling = nullptr;
+};
+
 class Solver {
  public:
   // The state starts as the paper's fluid at rest (rho = 1, p = 1/gamma, u = 0), the far-field
@@ -92,6 +134,12 @@ class Solver {
   // solver and is changed only through it (or before it is built): set_zone_angular_speeds,
   // restore_flow_state.
   Solver(SlidingMesh& sliding, const SolverConfig& config);
+  // One rank's part of a decomposed rigid mesh (cfd/partition.hpp's MeshPart.mesh): the stages
+  // update the owned cells and exchange the halo through part.coupling. Throws
+  // std::invalid_argument if the part does not own whole blocks of
+  // decomposition_block_size(config) cells, and (as for any rigid mesh) if the part mesh has
+  // sliding interfaces: those are not decomposed yet.
+  Solver(const Mesh& part_mesh, const SolverConfig& config, const SolverPart& part);
 
   // The angular speed of each rotating zone of the sliding mesh [rad per time unit], by which
   // the next step() turns it (e.g. the commanded rotor speeds).
@@ -150,6 +198,9 @@ class Solver {
   // p_w - reference_pressure (the gauge pressure, e.g. against the far field's), one loop over
   // the patch's faces.
   PatchLoads patch_loads(std::size_t patch_index, const Vec3& moment_point, double reference_pressure = 0.0) const;
+  // The same of one wall face (patch_loads sums these in face order; a decomposed run gathers
+  // them from the ranks and sums them in the global face order).
+  PatchLoads face_loads(Index face, const Vec3& moment_point, double reference_pressure = 0.0) const;
   // Wall pressure p_w of boundary face f (from the same fluxes).
   double wall_pressure(Index face) const;
 
@@ -160,7 +211,19 @@ class Solver {
  private:
   // The mesh's motion, made from the stencil as built for the mesh (rigid or sliding).
   using MotionFactory = std::function<std::unique_ptr<MeshMotion>(const CellStencil&)>;
-  Solver(const Mesh& mesh, const SolverConfig& config, const MotionFactory& make_motion);
+  Solver(const Mesh& mesh, const SolverConfig& config, const MotionFactory& make_motion,
+         const SolverPart* part = nullptr);
+  // A run of consecutive owned cells [first, end) (local indices) that is the whole of global
+  // block `global` of some block size.
+  struct CellBlock {
+    Index first, end, global;
+  };
+  // The owned cells cut into the global blocks of block_size cells; throws if a block is not
+  // wholly owned.
+  std::vector<CellBlock> owned_blocks(Index block_size) const;
+  // Second halo layer cells (halo cells with no face to an owned cell): their faces are not all
+  // held, so they get no gradient stencil. Empty without a part.
+  std::vector<char> second_layer_cells() const;
   void evaluate_fluxes();
   MovingGeometry moving_geometry();  // the arrays that motion_ keeps up to date
   // Stage `stage` (0 or 1) of one pseudo-time iteration; returns the RMS density residual
@@ -177,6 +240,7 @@ class Solver {
   // residual; then the sweeps and the update of the state.
   double implicit_residual(const BackwardDifference& bdf);
   void implicit_update();
+  void update_implicit_cell(Index c);  // the state plus the (halved if need be) LU-SGS step
   IterationReport implicit_march(const BackwardDifference& bdf, int min_iterations, int max_iterations,
                                  double residual_drop);
   void extrapolate_initial_guess(double dt);
@@ -186,6 +250,12 @@ class Solver {
 
   const Mesh& mesh_;
   SolverConfig config_;
+  // The decomposition: this rank's part (null on one rank), the global cell count, and the
+  // owned cells in blocks of config_.cell_block_size (the sums) and of the LU-SGS block size.
+  std::optional<SolverPart> part_;
+  Index global_cell_count_ = 0;
+  std::vector<CellBlock> sum_blocks_;
+  std::vector<std::array<Index, 2>> lusgs_blocks_;
   CellStencil stencil_;
   FaceGeometry geometry_;
   Primitive free_stream_;

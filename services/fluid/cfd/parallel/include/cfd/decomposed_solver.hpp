@@ -1,0 +1,81 @@
+#pragma once
+// The Euler solver over MPI ranks (issue 11 item 1, rigid meshes): every rank runs cfd::Solver
+// on its part of the decomposed mesh (its owned cells and two halo layers, cfd/partition.hpp)
+// and updates only its owned cells; the halo is exchanged before every residual evaluation
+// (cfd::HaloExchange) and the sums over cells are made of the same block sums as on one rank
+// (cfd/solver.hpp). So the residual history, the loads and the flow are identical bit for bit
+// to the undecomposed solver's on the same mesh, for any number of ranks.
+//   in:  the global mesh (every rank holds it: it is read once per rank), a SolverConfig, an MPI
+//        communicator (rank r solves part r)
+//   out: per rank its Solver; collectively the flow in the global cell order and the patch
+//        loads summed in the global face order
+//
+// The parts are whole blocks of decomposition_block_size(config) cells (partition_cell_blocks):
+// a rank owns whole blocks of the fixed-order sums and whole LU-SGS blocks, which is what makes
+// the bits independent of the decomposition (the LU-SGS sweep of a block reads only that
+// block's cells; its couplings to other blocks are left out on one rank as well).
+
+#include "cfd/partition.hpp"
+#include "cfd/solver.hpp"
+
+#include <mpi.h>
+
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace cfd {
+
+class HaloExchange;
+
+// The solver's RankCoupling over MPI: halo exchanges of any width through HaloExchange (one per
+// width, made on first use), sums and minima through MPI_Allreduce.
+class MpiRankCoupling final : public RankCoupling {
+ public:
+  MpiRankCoupling(MPI_Comm comm, const MeshPart& part);
+  ~MpiRankCoupling() override;
+  MpiRankCoupling(const MpiRankCoupling&) = delete;
+  MpiRankCoupling& operator=(const MpiRankCoupling&) = delete;
+
+  void exchange_halo(std::span<double> values, int width) override;
+  void sum_over_ranks(std::span<double> values) override;
+  double min_over_ranks(double value) override;
+
+ private:
+  MPI_Comm comm_;
+  const MeshPart& part_;
+  std::vector<std::pair<int, std::unique_ptr<HaloExchange>>> exchanges_;  // by width
+};
+
+class DecomposedSolver {
+ public:
+  // Collective. Partitions `global` into one part per rank of comm (partition_cell_blocks with
+  // decomposition_block_size(config) and `weights`) and builds this rank's Solver on its part.
+  // Throws std::invalid_argument if the mesh has fewer blocks than there are ranks.
+  DecomposedSolver(MPI_Comm comm, const Mesh& global, const SolverConfig& config, const PartitionWeights& weights = {});
+  DecomposedSolver(const DecomposedSolver&) = delete;
+  DecomposedSolver& operator=(const DecomposedSolver&) = delete;
+
+  Solver& solver() { return *solver_; }
+  const Solver& solver() const { return *solver_; }
+  const MeshPart& part() const { return part_; }
+
+  // The state of every cell of the global mesh (one per cell, global order): this rank takes
+  // its part's cells of it (owned and halo).
+  void set_conserved(std::span<const Conserved> global_q);
+  // Collective: the owned cells' states of all ranks in the global cell order, on rank `root`
+  // (empty on the others).
+  std::vector<Conserved> gather_conserved(int root = 0) const;
+  // Collective: Solver::patch_loads of the global patch, every wall face's loads taken from the
+  // rank that owns its cell and summed in the global face order, on every rank.
+  PatchLoads patch_loads(std::size_t patch_index, const Vec3& moment_point, double reference_pressure = 0.0) const;
+
+ private:
+  MPI_Comm comm_;
+  Index global_cell_count_;
+  MeshPart part_;
+  MpiRankCoupling coupling_;
+  std::unique_ptr<Solver> solver_;
+};
+
+}  // namespace cfd

@@ -1,0 +1,180 @@
+// The Euler solver over real MPI ranks (issue 11 item 1): a box with far-field ends and slip
+// walls, a pressure pulse in a wind, the mesh moving rigidly; every rank runs the decomposed
+// solver on its part and, beside it, the undecomposed solver on the whole mesh (the second
+// implementation the bits are checked against). Each step's residual history, the loads of a
+// wall and the final flow gathered in the global cell order must equal the undecomposed
+// solver's bit for bit, for the explicit march (local and global pseudo time steps) and for
+// LU-SGS, on as many ranks as the test runs on (tests/parallel/CMakeLists.txt: 1 to 4).
+#include "cfd/decomposed_solver.hpp"
+#include "test_support/box_mesh.hpp"
+
+#include "mpi_ranks.hpp"
+
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+
+namespace cfd {
+namespace {
+
+using test::rank;
+using test::ranks;
+
+std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
+
+// 1440 tetrahedra (renumbered by reverse Cuthill-McKee, as every mesh is): 23 blocks of 64.
+Mesh wind_tunnel() {
+  BoxPatches patches = box_sides(BoundaryKind::slip_wall);
+  patches[static_cast<std::size_t>(BoxSide::x_min)] = {"inlet", BoundaryKind::far_field};
+  patches[static_cast<std::size_t>(BoxSide::x_max)] = {"outlet", BoundaryKind::far_field};
+  return build_mesh(box_tetrahedra(8, 6, 5, Vec3(-1.0, -0.6, -0.5), Vec3(1.0, 0.6, 0.5), patches));
+}
+
+std::size_t patch_named(const Mesh& mesh, const std::string& name) {
+  for (std::size_t p = 0; p < mesh.patches.size(); ++p)
+    if (mesh.patches[p].name == name) return p;
+  throw std::invalid_argument("no patch " + name);
+}
+
+const Primitive wind{1.0, 0.3, 0.05, 0.0, 1.0 / heat_capacity_ratio};
+
+// The wind plus a pulse of pressure and density off the centre, so that the flow is neither
+// uniform nor symmetric and every cell's residual differs.
+Primitive pulse(const Vec3& x) {
+  const double bump = 0.2 * std::exp(-12.0 * (x - Vec3(-0.2, 0.1, 0.05)).squaredNorm());
+  Primitive w = wind;
+  w[0] += bump;
+  w[4] += bump / heat_capacity_ratio;
+  return w;
+}
+
+void expect_same_report(const IterationReport& serial, const IterationReport& parallel, int step) {
+  EXPECT_EQ(serial.iterations, parallel.iterations) << "step " << step;
+  EXPECT_EQ(serial.converged, parallel.converged) << "step " << step;
+  EXPECT_EQ(bits(serial.first_residual), bits(parallel.first_residual)) << "step " << step << ": "
+      << serial.first_residual << " against " << parallel.first_residual;
+  EXPECT_EQ(bits(serial.last_residual), bits(parallel.last_residual)) << "step " << step << ": "
+      << serial.last_residual << " against " << parallel.last_residual;
+}
+
+void expect_same_loads(const PatchLoads& serial, const PatchLoads& parallel, int step) {
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(bits(serial.force[k]), bits(parallel.force[k])) << "step " << step << ", force " << k;
+    EXPECT_EQ(bits(serial.torque[k]), bits(parallel.torque[k])) << "step " << step << ", torque " << k;
+  }
+}
+
+// Runs `steps` physical steps (or steady blocks of iterations) on both solvers and compares.
+void expect_decomposed_equals_serial(SolverConfig config, int steps) {
+  const Mesh mesh = wind_tunnel();
+  const std::size_t wall = patch_named(mesh, "y_min");
+  const Vec3 moment_point(0.1, -0.2, 0.3);
+  const double reference_pressure = wind[4];
+  const Vec3 velocity(0.04, -0.02, 0.01), angular_velocity(0.1, -0.2, 0.15);
+
+  Solver serial(mesh, config);
+  DecomposedSolver decomposed(MPI_COMM_WORLD, mesh, config);
+  for (Solver* s : {&serial, &decomposed.solver()}) {
+    s->set_free_stream(wind);
+    s->set_state(pulse);
+    s->set_rigid_motion(velocity, angular_velocity);
+  }
+  const bool steady = config.time_mode == TimeMode::steady;
+  for (int step = 0; step < steps; ++step) {
+    const IterationReport a = steady ? serial.iterate_steady(4, 1e-6) : serial.step(0.05);
+    const IterationReport b = steady ? decomposed.solver().iterate_steady(4, 1e-6) : decomposed.solver().step(0.05);
+    expect_same_report(a, b, step);
+    expect_same_loads(serial.patch_loads(wall, moment_point, reference_pressure),
+                      decomposed.patch_loads(wall, moment_point, reference_pressure), step);
+  }
+  const std::vector<Conserved> gathered = decomposed.gather_conserved(0);
+  if (rank() != 0) {
+    EXPECT_TRUE(gathered.empty());
+    return;
+  }
+  ASSERT_EQ(gathered.size(), serial.conserved().size());
+  Index differing = 0;
+  double moved = 0.0;  // how far the flow went from its start: the test must not pass at rest
+  for (Index c = 0; c < mesh.cell_count(); ++c)
+    for (int k = 0; k < variable_count; ++k) {
+      if (bits(gathered[c][k]) != bits(serial.conserved()[c][k])) ++differing;
+      moved = std::max(moved, std::abs(serial.conserved()[c][k] - to_conserved(pulse(mesh.cell_centroid[c]))[k]));
+    }
+  EXPECT_EQ(differing, 0) << "of " << mesh.cell_count() * variable_count << " values, on " << ranks() << " ranks";
+  EXPECT_GT(moved, 1e-3);
+}
+
+SolverConfig small_blocks() {
+  SolverConfig config;
+  config.cell_block_size = 64;  // 23 blocks: parts of several blocks even on 4 ranks
+  config.min_inner_iterations = 2;
+  config.max_inner_iterations = 6;
+  config.inner_residual_drop = 0.2;  // some steps converge before the last iteration
+  return config;
+}
+
+TEST(DecomposedSolver, ExplicitDualTimeMarchEqualsOneRankBitForBit) {
+  SolverConfig config = small_blocks();
+  config.cfl = 1.5;
+  config.extrapolate_initial_guess = true;
+  expect_decomposed_equals_serial(config, 4);
+}
+
+TEST(DecomposedSolver, SteadyMarchWithAGlobalPseudoTimeStepEqualsOneRankBitForBit) {
+  SolverConfig config = small_blocks();
+  config.time_mode = TimeMode::steady;
+  config.pseudo_time_step = PseudoTimeStep::global;
+  config.limiter = LimiterKind::venkatakrishnan;
+  expect_decomposed_equals_serial(config, 3);
+}
+
+TEST(DecomposedSolver, LusgsDualTimeMarchEqualsOneRankBitForBit) {
+  SolverConfig config = small_blocks();
+  config.pseudo_time_solver = PseudoTimeSolver::lusgs;
+  config.lusgs.block_size = 32;  // the parts are then whole blocks of lcm(64, 32) = 64 cells
+  config.cfl = 30.0;
+  expect_decomposed_equals_serial(config, 4);
+}
+
+TEST(DecomposedSolver, FirstOrderLusgsSteadyEqualsOneRankBitForBit) {
+  SolverConfig config = small_blocks();
+  config.time_mode = TimeMode::steady;
+  config.second_order = false;
+  config.pseudo_time_solver = PseudoTimeSolver::lusgs;
+  config.lusgs.block_size = 128;  // parts of whole 128-cell blocks
+  config.cfl = 50.0;
+  expect_decomposed_equals_serial(config, 3);
+}
+
+TEST(DecomposedSolver, PartsThatSplitABlockAreRefused) {
+  // METIS on the cells (not the blocks) cuts through blocks: the solver would then sum and
+  // sweep in other blocks than one rank does, and refuses the part.
+  if (ranks() == 1) GTEST_SKIP() << "one rank owns every block whole";
+  const Mesh mesh = wind_tunnel();
+  SolverConfig config = small_blocks();
+  const MeshPart part = extract_part(mesh, partition_cells(mesh, ranks()), ranks(), rank());
+  MpiRankCoupling coupling(MPI_COMM_WORLD, part);
+  int refused = 0;
+  try {
+    Solver solver(part.mesh, config, SolverPart{part.owned, part.global_cell, mesh.cell_count(), &coupling});
+  } catch (const std::invalid_argument&) {
+    refused = 1;
+  }
+  int any = 0;
+  MPI_Allreduce(&refused, &any, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  EXPECT_EQ(any, 1);
+}
+
+TEST(DecomposedSolver, MoreRanksThanBlocksAreRefused) {
+  SolverConfig config = small_blocks();
+  config.cell_block_size = 1024;  // two blocks of the 1440 cells
+  if (ranks() <= 2) GTEST_SKIP() << "two blocks feed two ranks";
+  EXPECT_THROW(DecomposedSolver(MPI_COMM_WORLD, wind_tunnel(), config), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace cfd
