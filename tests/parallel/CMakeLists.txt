@@ -1,8 +1,9 @@
 # The fluid over MPI ranks (issue 11), run under mpirun on 1 to 4 ranks (oversubscribed on a
 # 2-core machine; one OpenMP thread a rank): the halo exchange, and the decomposed solver against
-# the undecomposed one.
+# the undecomposed one, on a rigid mesh and on the sliding suite's spinning rotor zones.
 add_executable(parallel_tests mpi_main.cpp halo_exchange_test.cpp decomposed_solver_test.cpp)
 target_link_libraries(parallel_tests PRIVATE fluid_cfd_parallel cfd_test_meshes GTest::gtest)
+target_compile_definitions(parallel_tests PRIVATE CFD_SLIDING_TEST_DIR="${PROJECT_SOURCE_DIR}/tests/cfd_sliding")
 flight_warnings(parallel_tests)
 foreach(suite halo_exchange:HaloExchange decomposed_solver:DecomposedSolver)
   string(REPLACE ":" ";" suite ${suite})

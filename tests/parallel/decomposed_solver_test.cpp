@@ -4,8 +4,13 @@
 // implementation the bits are checked against). Each step's residual history, the loads of a
 // wall and the final flow gathered in the global cell order must equal the undecomposed
 // solver's bit for bit, for the explicit march (local and global pseudo time steps) and for
-// LU-SGS, on as many ranks as the test runs on (tests/parallel/CMakeLists.txt: 1 to 4).
+// LU-SGS, on as many ranks as the test runs on (tests/parallel/CMakeLists.txt: 1 to 4). And the
+// same on the sliding suite's box of spinning rotor zones (issue 11 item 2), whose overlap
+// pieces join cells of different ranks.
 #include "cfd/decomposed_solver.hpp"
+#include "cfd/gmsh_reader.hpp"
+#include "cfd/multi_zone.hpp"
+#include "cfd/sliding_interface.hpp"
 #include "test_support/box_mesh.hpp"
 
 #include "mpi_ranks.hpp"
@@ -68,16 +73,14 @@ void expect_same_loads(const PatchLoads& serial, const PatchLoads& parallel, int
   }
 }
 
-// Runs `steps` physical steps (or steady blocks of iterations) on both solvers and compares.
-void expect_decomposed_equals_serial(SolverConfig config, int steps) {
-  const Mesh mesh = wind_tunnel();
-  const std::size_t wall = patch_named(mesh, "y_min");
+// Runs `steps` physical steps (or steady blocks of iterations) on both solvers and compares:
+// every step's report and the loads of patch `wall`, then the gathered flow.
+void expect_same_runs(const Mesh& mesh, Solver& serial, DecomposedSolver& decomposed, const SolverConfig& config,
+                      int steps, const std::string& wall_name) {
+  const std::size_t wall = patch_named(mesh, wall_name);
   const Vec3 moment_point(0.1, -0.2, 0.3);
   const double reference_pressure = wind[4];
   const Vec3 velocity(0.04, -0.02, 0.01), angular_velocity(0.1, -0.2, 0.15);
-
-  Solver serial(mesh, config);
-  DecomposedSolver decomposed(MPI_COMM_WORLD, mesh, config);
   for (Solver* s : {&serial, &decomposed.solver()}) {
     s->set_free_stream(wind);
     s->set_state(pulse);
@@ -106,6 +109,13 @@ void expect_decomposed_equals_serial(SolverConfig config, int steps) {
     }
   EXPECT_EQ(differing, 0) << "of " << mesh.cell_count() * variable_count << " values, on " << ranks() << " ranks";
   EXPECT_GT(moved, 1e-3);
+}
+
+void expect_decomposed_equals_serial(const SolverConfig& config, int steps) {
+  const Mesh mesh = wind_tunnel();
+  Solver serial(mesh, config);
+  DecomposedSolver decomposed(MPI_COMM_WORLD, mesh, config);
+  expect_same_runs(mesh, serial, decomposed, config, steps, "y_min");
 }
 
 SolverConfig small_blocks() {
@@ -150,6 +160,60 @@ TEST(DecomposedSolver, FirstOrderLusgsSteadyEqualsOneRankBitForBit) {
   expect_decomposed_equals_serial(config, 3);
 }
 
+// The sliding suite's box (tests/cfd_sliding/rotor_zones.geo): three rotor zones, a coaxial
+// pair spinning in opposite senses and one on another axis, inside a closed box.
+Mesh rotor_box() {
+  PatchKinds kinds{{"outer", BoundaryKind::slip_wall}};
+  for (const char* name : {"interface_rotor_0", "interface_rotor_1", "interface_rotor_0_rotor_1", "interface_rotor_2"})
+    kinds[name] = BoundaryKind::interface;
+  MeshElements elements = mesh_geo_file(CFD_SLIDING_TEST_DIR "/rotor_zones.geo", {{"h", 0.3}, {"hr", 0.15}}, kinds);
+  separate_zones_at_interfaces(elements);
+  return build_mesh(elements);
+}
+
+std::vector<RotatingZone> spinning_zones() {
+  return {{"rotor_0", Vec3(-0.4, 0.0, 0.0), Vec3::UnitZ(), 2.0, RotationSense::counter_clockwise},
+          {"rotor_1", Vec3(-0.4, 0.0, 0.0), Vec3::UnitZ(), 3.0, RotationSense::clockwise},
+          {"rotor_2", Vec3(0.45, 0.0, 0.1), Vec3::UnitY(), 2.5, RotationSense::counter_clockwise}};
+}
+
+void expect_decomposed_sliding_equals_serial(const SolverConfig& config, int steps) {
+  const Mesh mesh = rotor_box();
+  SlidingMesh serial_mesh(Mesh(mesh), spinning_zones());
+  SlidingMesh decomposed_mesh(Mesh(mesh), spinning_zones());  // every rank turns its own copy
+  Solver serial(serial_mesh, config);
+  DecomposedSolver decomposed(MPI_COMM_WORLD, decomposed_mesh, config, PartitionWeights{});
+  // The interfaces must cross ranks for the test to mean something: some piece joins cells of
+  // two parts.
+  if (ranks() > 1) {
+    Index crossing = 0;
+    for (const OverlapPiece& p : serial_mesh.pieces())
+      if (p.cell_b >= 0 && decomposed.cell_part()[p.cell_a] != decomposed.cell_part()[p.cell_b]) ++crossing;
+    EXPECT_GT(crossing, 0) << "no overlap piece joins two ranks";
+  }
+  expect_same_runs(mesh, serial, decomposed, config, steps, "outer");
+}
+
+TEST(DecomposedSolver, SpinningZonesExplicitMarchEqualsOneRankBitForBit) {
+  SolverConfig config = small_blocks();
+  config.cfl = 1.5;
+  expect_decomposed_sliding_equals_serial(config, 3);
+}
+
+TEST(DecomposedSolver, SpinningZonesLusgsEqualsOneRankBitForBit) {
+  SolverConfig config = small_blocks();
+  config.pseudo_time_solver = PseudoTimeSolver::lusgs;
+  config.lusgs.block_size = 64;
+  config.cfl = 20.0;
+  expect_decomposed_sliding_equals_serial(config, 3);
+}
+
+TEST(DecomposedSolver, SpinningZonesFirstOrderEqualsOneRankBitForBit) {
+  SolverConfig config = small_blocks();
+  config.second_order = false;
+  expect_decomposed_sliding_equals_serial(config, 2);
+}
+
 TEST(DecomposedSolver, PartsThatSplitABlockAreRefused) {
   // METIS on the cells (not the blocks) cuts through blocks: the solver would then sum and
   // sweep in other blocks than one rank does, and refuses the part.
@@ -158,9 +222,14 @@ TEST(DecomposedSolver, PartsThatSplitABlockAreRefused) {
   SolverConfig config = small_blocks();
   const MeshPart part = extract_part(mesh, partition_cells(mesh, ranks()), ranks(), rank());
   MpiRankCoupling coupling(MPI_COMM_WORLD, part);
+  SolverPart solver_part;
+  solver_part.owned = part.owned;
+  solver_part.global_cell = part.global_cell;
+  solver_part.global_cell_count = mesh.cell_count();
+  solver_part.coupling = &coupling;
   int refused = 0;
   try {
-    Solver solver(part.mesh, config, SolverPart{part.owned, part.global_cell, mesh.cell_count(), &coupling});
+    Solver solver(part.mesh, config, solver_part);
   } catch (const std::invalid_argument&) {
     refused = 1;
   }

@@ -28,8 +28,8 @@ int size_of(MPI_Comm comm) {
   return n;
 }
 
-// Every rank's `mine` (count doubles each), concatenated in rank order, with the counts.
-std::vector<double> all_gather(MPI_Comm comm, const std::vector<double>& mine) {
+// Every rank's `mine` (any count each), concatenated in rank order.
+std::vector<double> all_gather(MPI_Comm comm, std::span<const double> mine) {
   const int ranks = size_of(comm);
   const int count = static_cast<int>(mine.size());
   std::vector<int> counts(static_cast<std::size_t>(ranks)), offsets(static_cast<std::size_t>(ranks), 0);
@@ -63,6 +63,8 @@ void MpiRankCoupling::sum_over_ranks(std::span<double> values) {
         "MPI_Allreduce (sum)");
 }
 
+std::vector<double> MpiRankCoupling::all_gather(std::span<const double> mine) { return cfd::all_gather(comm_, mine); }
+
 double MpiRankCoupling::min_over_ranks(double value) {
   check(MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_DOUBLE, MPI_MIN, comm_), "MPI_Allreduce (min)");
   return value;
@@ -72,11 +74,25 @@ DecomposedSolver::DecomposedSolver(MPI_Comm comm, const Mesh& global, const Solv
                                    const PartitionWeights& weights)
     : comm_(comm),
       global_cell_count_(global.cell_count()),
-      part_(extract_part(global, partition_cell_blocks(global, size_of(comm), decomposition_block_size(config), weights),
-                         size_of(comm), rank_of(comm))),
+      cell_part_(partition_cell_blocks(global, size_of(comm), decomposition_block_size(config), weights)),
+      part_(extract_part(global, cell_part_, size_of(comm), rank_of(comm))),
       coupling_(comm, part_) {
-  const SolverPart solver_part{part_.owned, part_.global_cell, global_cell_count_, &coupling_};
-  solver_ = std::make_unique<Solver>(part_.mesh, config, solver_part);
+  solver_ = std::make_unique<Solver>(part_.mesh, config, solver_part());
+}
+
+DecomposedSolver::DecomposedSolver(MPI_Comm comm, SlidingMesh& sliding, const SolverConfig& config,
+                                   const PartitionWeights& weights)
+    : comm_(comm),
+      global_cell_count_(sliding.mesh().cell_count()),
+      cell_part_(partition_cell_blocks(sliding.mesh(), size_of(comm), decomposition_block_size(config), weights)),
+      part_(extract_part(sliding.mesh(), cell_part_, size_of(comm), rank_of(comm))),
+      coupling_(comm, part_) {
+  solver_ = std::make_unique<Solver>(part_.mesh, sliding, config, solver_part());
+}
+
+SolverPart DecomposedSolver::solver_part() {
+  return SolverPart{part_.owned, part_.global_cell, global_cell_count_, &coupling_, part_.global_face,
+                    part_.global_node, cell_part_, rank_of(comm_)};
 }
 
 void DecomposedSolver::set_conserved(std::span<const Conserved> global_q) {

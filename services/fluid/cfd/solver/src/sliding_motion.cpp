@@ -10,21 +10,33 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 namespace cfd {
 
-SlidingMotion::SlidingMotion(SlidingMesh& sliding, const CellStencil& stencil)
-    : sliding_(sliding), mesh_(sliding.mesh()) {
+SlidingMotion::SlidingMotion(SlidingMesh& sliding, const CellStencil& stencil, Mesh* part_mesh,
+                             const SolverPart* part)
+    : sliding_(sliding), global_(sliding.mesh()), part_mesh_(part_mesh), mesh_(part_mesh ? *part_mesh : sliding.mesh()) {
+  if ((part_mesh == nullptr) != (part == nullptr))
+    throw std::invalid_argument("SlidingMotion: a part mesh and its SolverPart come together");
+  if (part) {
+    part_ = *part;
+    if (part->global_face.size() != static_cast<std::size_t>(part_mesh->face_count()) ||
+        part->global_node.size() != static_cast<std::size_t>(part_mesh->node_count()) ||
+        part->cell_part.size() != static_cast<std::size_t>(global_.cell_count()))
+      throw std::invalid_argument("SlidingMotion: a decomposed sliding mesh needs the part's global face and node "
+                                  "indices and the part of every global cell (SolverPart)");
+  }
   const Index cells = mesh_.cell_count();
   const Index faces = mesh_.face_count();
   // The stencil vectors of rotating cells as they would be at zero angles, to rotate from.
   unrotated_to_face_ = stencil.to_face;
   unrotated_weight_ = stencil.least_squares_weight;
   for (Index c = 0; c < cells; ++c) {
-    const int z = sliding_.rotating_zone_of_cell(c);
+    const int z = zone_of(c);
     if (z < 0) continue;
     const Eigen::Matrix3d back = sliding_.rotation(static_cast<std::size_t>(z)).transpose();
     for (Index e = stencil.offset[c]; e < stencil.offset[c + 1]; ++e) {
@@ -32,10 +44,12 @@ SlidingMotion::SlidingMotion(SlidingMesh& sliding, const CellStencil& stencil)
       unrotated_weight_[e] = back * stencil.least_squares_weight[e];
     }
   }
+  // This mesh's interface faces and the cells that own them (all of whose faces it holds: a
+  // part holds the interface faces of its owned and first-layer cells only).
   interface_cell_slot_.assign(cells, -1);
   interface_slot_of_face_.assign(faces, -1);
   for (Index f = mesh_.interior_face_count; f < faces; ++f) {
-    if (!sliding_.is_interface_face(f)) continue;
+    if (!sliding_.is_interface_face(global_face(f))) continue;
     interface_slot_of_face_[f] = static_cast<Index>(interface_faces_.size());
     interface_faces_.push_back(f);
     const Index owner = mesh_.face_owner[f];
@@ -45,6 +59,33 @@ SlidingMotion::SlidingMotion(SlidingMesh& sliding, const CellStencil& stencil)
     }
   }
   interface_gradient_.resize(interface_cells_.size());
+  // The whole mesh's interface cells and faces: the tables' slots.
+  table_slot_of_cell_.assign(static_cast<std::size_t>(global_.cell_count()), -1);
+  table_face_slot_.assign(static_cast<std::size_t>(global_.face_count() - global_.interior_face_count), -1);
+  for (Index f = global_.interior_face_count; f < global_.face_count(); ++f) {
+    if (!sliding_.is_interface_face(f)) continue;
+    table_face_slot_[f - global_.interior_face_count] = static_cast<Index>(table_face_.size());
+    table_face_.push_back(f);
+    const Index owner = global_.face_owner[f];
+    if (table_slot_of_cell_[owner] < 0) {
+      table_slot_of_cell_[owner] = static_cast<Index>(table_cell_.size());
+      table_cell_.push_back(owner);
+    }
+  }
+  table_w_.resize(table_cell_.size());
+  table_gradient_.resize(table_cell_.size());
+  table_face_velocity_.resize(table_face_.size());
+  if (part_) {
+    local_cell_of_global_.assign(static_cast<std::size_t>(global_.cell_count()), -1);
+    for (Index c = 0; c < cells; ++c) local_cell_of_global_[part_->global_cell[c]] = c;
+    for (Index slot = 0; slot < static_cast<Index>(table_cell_.size()); ++slot)
+      if (part_->cell_part[table_cell_[slot]] == part_->rank) owned_table_slot_.push_back(slot);
+    gather_order_.resize(table_cell_.size());
+    std::iota(gather_order_.begin(), gather_order_.end(), Index{0});
+    std::stable_sort(gather_order_.begin(), gather_order_.end(), [&](Index a, Index b) {
+      return part_->cell_part[table_cell_[a]] < part_->cell_part[table_cell_[b]];
+    });
+  }
 }
 
 void SlidingMotion::set_frame_motion(const Vec3& velocity, const Vec3& angular_velocity, const MovingGeometry&) {
@@ -80,24 +121,50 @@ void SlidingMotion::advance(double dt, const MovingGeometry& moving) {
 void SlidingMotion::refresh(const MovingGeometry& moving, bool only_if_stale) {
   if (only_if_stale && !stale_) return;
   stale_ = false;
-  sliding_.update_interfaces(frame_velocity_, frame_angular_velocity_, moving.grid_speed_normal);
+  if (part_mesh_) {
+    global_grid_speed_.resize(static_cast<std::size_t>(global_.face_count()));
+    sliding_.update_interfaces(frame_velocity_, frame_angular_velocity_, global_grid_speed_);
+    copy_global_geometry(moving);
+  } else {
+    sliding_.update_interfaces(frame_velocity_, frame_angular_velocity_, moving.grid_speed_normal);
+  }
   update_grid_velocity(moving.grid_velocity);
   rotate_stencils(moving);
   index_pieces();
   recompute_interface_least_squares(moving);
 }
 
-// The whole x_dot, as update_interfaces sets only its normal part.
-void SlidingMotion::update_grid_velocity(std::span<Vec3> grid_velocity) const {
+void SlidingMotion::copy_global_geometry(const MovingGeometry& moving) {
+  // Copies, not recomputations: the part's geometry is the whole mesh's, bit for bit.
+  Mesh& m = *part_mesh_;
+  for (Index v = 0; v < m.node_count(); ++v) m.node_position[v] = global_.node_position[part_->global_node[v]];
+  for (Index f = 0; f < m.face_count(); ++f) {
+    const Index g = part_->global_face[f];
+    m.face_centroid[f] = global_.face_centroid[g];
+    m.face_area_vector[f] = global_.face_area_vector[g];
+    moving.grid_speed_normal[f] = global_grid_speed_[g];
+  }
+  for (Index c = 0; c < m.cell_count(); ++c) m.cell_centroid[c] = global_.cell_centroid[part_->global_cell[c]];
+}
+
+Vec3 SlidingMotion::grid_velocity_at(const Vec3& x, int z) const {
+  Vec3 velocity = frame_velocity_ + frame_angular_velocity_.cross(x);
+  if (z >= 0)
+    velocity += sliding_.zone_angular_velocity(static_cast<std::size_t>(z))
+                    .cross(x - sliding_.rotating_zones()[static_cast<std::size_t>(z)].axis_point);
+  return velocity;
+}
+
+// The whole x_dot, as update_interfaces sets only its normal part; and that of every interface
+// face of the whole mesh, which the pieces read on either side.
+void SlidingMotion::update_grid_velocity(std::span<Vec3> grid_velocity) {
   const Index faces = mesh_.face_count();
 #pragma omp parallel for schedule(static)
-  for (Index f = 0; f < faces; ++f) {
-    const Vec3& x = mesh_.face_centroid[f];
-    const int z = sliding_.rotating_zone_of_cell(mesh_.face_owner[f]);
-    grid_velocity[f] = frame_velocity_ + frame_angular_velocity_.cross(x);
-    if (z >= 0)
-      grid_velocity[f] += sliding_.zone_angular_velocity(static_cast<std::size_t>(z))
-                              .cross(x - sliding_.rotating_zones()[static_cast<std::size_t>(z)].axis_point);
+  for (Index f = 0; f < faces; ++f) grid_velocity[f] = grid_velocity_at(mesh_.face_centroid[f], zone_of(mesh_.face_owner[f]));
+  for (std::size_t i = 0; i < table_face_.size(); ++i) {
+    const Index f = table_face_[i];
+    table_face_velocity_[i] =
+        grid_velocity_at(global_.face_centroid[f], sliding_.rotating_zone_of_cell(global_.face_owner[f]));
   }
 }
 
@@ -109,11 +176,11 @@ void SlidingMotion::rotate_stencils(const MovingGeometry& moving) const {
   CellStencil& stencil = moving.stencil;
 #pragma omp parallel for schedule(static)
   for (Index f = 0; f < faces; ++f)
-    if (sliding_.rotating_zone_of_cell(mesh_.face_owner[f]) >= 0)
+    if (zone_of(mesh_.face_owner[f]) >= 0)
       geometry.unit_normal[f] = mesh_.face_area_vector[f] / geometry.area[f];
 #pragma omp parallel for schedule(static)
   for (Index c = 0; c < cells; ++c) {
-    const int z = sliding_.rotating_zone_of_cell(c);
+    const int z = zone_of(c);
     if (z < 0) continue;
     const Eigen::Matrix3d& r = sliding_.rotation(static_cast<std::size_t>(z));
     for (Index e = stencil.offset[c]; e < stencil.offset[c + 1]; ++e) {
@@ -124,15 +191,35 @@ void SlidingMotion::rotate_stencils(const MovingGeometry& moving) const {
 }
 
 // Pieces per cell (in piece order: a fixed order of summation), and per interface face the
-// cells across it with their overlap shares.
+// cells across it (global indices) with their overlap shares. Decomposed: the pieces of the
+// owned cells only, and the interface faces that the part holds.
 void SlidingMotion::index_pieces() {
   const Index cells = mesh_.cell_count();
   const std::vector<OverlapPiece>& pieces = sliding_.pieces();
+  // The local cell of a piece's side whose residual takes it (owned), -1 if none here.
+  auto owned_local = [&](Index global) -> Index {
+    if (!part_) return global;
+    if (global < 0) return -1;
+    const Index c = local_cell_of_global_[global];
+    return c >= 0 && part_->owned[c] ? c : -1;
+  };
+  // The local interface slot of a global interface face, -1 if the part does not hold it.
+  auto local_slot = [&](Index global_face_index) -> Index {
+    if (!part_) return interface_slot_of_face_[global_face_index];
+    const Index cell = local_cell_of_global_[global_.face_owner[global_face_index]];
+    if (cell < 0 || interface_cell_slot_[cell] < 0) return -1;
+    for (Index e = mesh_.cell_face_offset[cell]; e < mesh_.cell_face_offset[cell + 1]; ++e)
+      if (const Index f = mesh_.cell_face[e]; part_->global_face[f] == global_face_index) return interface_slot_of_face_[f];
+    return -1;
+  };
   PieceFluxes& p = pieces_;
   p.cell_offset.assign(static_cast<std::size_t>(cells) + 1, 0);
-  for (const OverlapPiece& piece : pieces) {
-    ++p.cell_offset[static_cast<std::size_t>(piece.cell_a) + 1];
-    if (piece.cell_b >= 0) ++p.cell_offset[static_cast<std::size_t>(piece.cell_b) + 1];
+  active_pieces_.clear();
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    const Index a = owned_local(pieces[k].cell_a), b = owned_local(pieces[k].cell_b);
+    if (a >= 0) ++p.cell_offset[static_cast<std::size_t>(a) + 1];
+    if (b >= 0) ++p.cell_offset[static_cast<std::size_t>(b) + 1];
+    if (a >= 0 || b >= 0) active_pieces_.push_back(static_cast<Index>(k));
   }
   for (Index c = 0; c < cells; ++c) p.cell_offset[c + 1] += p.cell_offset[c];
   p.cell_piece.resize(static_cast<std::size_t>(p.cell_offset[cells]));
@@ -141,16 +228,20 @@ void SlidingMotion::index_pieces() {
   std::vector<std::vector<std::pair<Index, double>>> across(interface_faces_.size());
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     const OverlapPiece& piece = pieces[k];
-    Index e = fill[piece.cell_a]++;
-    p.cell_piece[e] = static_cast<Index>(k);
-    p.cell_sign[e] = 1.0;
+    if (const Index a = owned_local(piece.cell_a); a >= 0) {
+      const Index e = fill[a]++;
+      p.cell_piece[e] = static_cast<Index>(k);
+      p.cell_sign[e] = 1.0;
+    }
     if (piece.cell_b < 0) continue;  // an uncovered remainder: a wall of cell_a only
-    e = fill[piece.cell_b]++;
-    p.cell_piece[e] = static_cast<Index>(k);
-    p.cell_sign[e] = -1.0;
+    if (const Index b = owned_local(piece.cell_b); b >= 0) {
+      const Index e = fill[b]++;
+      p.cell_piece[e] = static_cast<Index>(k);
+      p.cell_sign[e] = -1.0;
+    }
     if (piece.overlap_area > 0.0) {
-      across[static_cast<std::size_t>(interface_slot_of_face_[piece.face_a])].emplace_back(piece.cell_b, piece.overlap_area);
-      across[static_cast<std::size_t>(interface_slot_of_face_[piece.face_b])].emplace_back(piece.cell_a, piece.overlap_area);
+      if (const Index slot = local_slot(piece.face_a); slot >= 0) across[slot].emplace_back(piece.cell_b, piece.overlap_area);
+      if (const Index slot = local_slot(piece.face_b); slot >= 0) across[slot].emplace_back(piece.cell_a, piece.overlap_area);
     }
   }
   across_offset_.assign(1, 0);
@@ -192,7 +283,7 @@ void SlidingMotion::recompute_interface_least_squares(const MovingGeometry& movi
       } else if (const Index slot = interface_slot_of_face_[f]; slot >= 0 && across_offset_[slot + 1] > across_offset_[slot]) {
         Vec3 mean = Vec3::Zero();
         for (Index k = across_offset_[slot]; k < across_offset_[slot + 1]; ++k)
-          mean += across_weight_[k] * mesh_.cell_centroid[across_cell_[k]];
+          mean += across_weight_[k] * global_.cell_centroid[across_cell_[k]];
         d = mean - mesh_.cell_centroid[c];
       } else {
         const Vec3& n = geometry.unit_normal[f];
@@ -211,7 +302,8 @@ void SlidingMotion::recompute_interface_least_squares(const MovingGeometry& movi
 
 // Interface faces: the "ghost" is the overlap-weighted mean of the cells across (for the
 // gradients only; their fluxes come from the pieces).
-void SlidingMotion::interface_ghosts(std::span<const Primitive> cell_w, std::span<Primitive> boundary_w) const {
+void SlidingMotion::interface_ghosts(std::span<const Primitive> cell_w, std::span<Primitive> boundary_w) {
+  fill_state_table(cell_w);
   for (std::size_t i = 0; i < interface_faces_.size(); ++i) {
     const Index f = interface_faces_[i];
     Primitive& ghost = boundary_w[static_cast<std::size_t>(f - mesh_.interior_face_count)];
@@ -221,8 +313,54 @@ void SlidingMotion::interface_ghosts(std::span<const Primitive> cell_w, std::spa
     }
     ghost = Primitive{};
     for (Index k = across_offset_[i]; k < across_offset_[i + 1]; ++k)
-      for (int v = 0; v < variable_count; ++v) ghost[v] += across_weight_[k] * cell_w[across_cell_[k]][v];
+      for (int v = 0; v < variable_count; ++v)
+        ghost[v] += across_weight_[k] * table_w_[table_slot_of_cell_[across_cell_[k]]][v];
   }
+}
+
+// One rank: its own states. Decomposed: every owner's states of its interface cells, gathered
+// in (rank, slot) order. The halo exchange came first, so an owner's w is current.
+void SlidingMotion::fill_state_table(std::span<const Primitive> cell_w) {
+  if (!part_) {
+    for (std::size_t s = 0; s < table_cell_.size(); ++s) table_w_[s] = cell_w[table_cell_[s]];
+    return;
+  }
+  std::vector<double> mine;
+  mine.reserve(owned_table_slot_.size() * variable_count);
+  for (const Index s : owned_table_slot_) {
+    const Primitive& w = cell_w[local_cell_of_global_[table_cell_[s]]];
+    mine.insert(mine.end(), w.begin(), w.end());
+  }
+  const std::vector<double> all = part_->coupling->all_gather(mine);
+  if (all.size() != gather_order_.size() * variable_count)
+    throw std::logic_error("SlidingMotion: the ranks' interface cells do not add up to the mesh's");
+  for (std::size_t i = 0; i < gather_order_.size(); ++i)
+    std::copy_n(all.begin() + static_cast<std::ptrdiff_t>(i * variable_count), variable_count,
+                table_w_[gather_order_[i]].begin());
+}
+
+void SlidingMotion::fill_gradient_table() {
+  auto gradient_of = [&](Index global) -> const std::array<Vec3, variable_count>& {
+    const Index c = part_ ? local_cell_of_global_[global] : global;
+    return interface_gradient_[static_cast<std::size_t>(interface_cell_slot_[c])];
+  };
+  if (!part_) {
+    for (std::size_t s = 0; s < table_cell_.size(); ++s) table_gradient_[s] = gradient_of(table_cell_[s]);
+    return;
+  }
+  constexpr int width = 3 * variable_count;
+  std::vector<double> mine;
+  mine.reserve(owned_table_slot_.size() * width);
+  for (const Index s : owned_table_slot_)
+    for (const Vec3& g : gradient_of(table_cell_[s])) mine.insert(mine.end(), {g.x(), g.y(), g.z()});
+  const std::vector<double> all = part_->coupling->all_gather(mine);
+  if (all.size() != gather_order_.size() * width)
+    throw std::logic_error("SlidingMotion: the ranks' interface cells do not add up to the mesh's");
+  for (std::size_t i = 0; i < gather_order_.size(); ++i)
+    for (int k = 0; k < variable_count; ++k) {
+      const double* g = &all[i * width + 3 * static_cast<std::size_t>(k)];
+      table_gradient_[gather_order_[i]][k] = Vec3(g[0], g[1], g[2]);
+    }
 }
 
 void SlidingMotion::interface_fluxes(const InterfaceFluxInputs& inputs, std::span<Conserved> face_flux,
@@ -231,7 +369,10 @@ void SlidingMotion::interface_fluxes(const InterfaceFluxInputs& inputs, std::spa
     face_flux[f] = Conserved{};
     face_wave_area[f] = 0.0;
   }
-  if (inputs.options.second_order) recover_interface_gradients(inputs);
+  if (inputs.options.second_order) {
+    recover_interface_gradients(inputs);
+    fill_gradient_table();
+  }
   evaluate_piece_fluxes(inputs);
 }
 
@@ -258,21 +399,25 @@ void SlidingMotion::recover_interface_gradients(const InterfaceFluxInputs& input
 
 void SlidingMotion::evaluate_piece_fluxes(const InterfaceFluxInputs& inputs) {
   const std::vector<OverlapPiece>& pieces = sliding_.pieces();
-  const Index piece_count = static_cast<Index>(pieces.size());
+  const auto active_count = static_cast<Index>(active_pieces_.size());
   const ResidualOptions& options = inputs.options;
-  const std::span<const Primitive> w = inputs.cell_w;
-  const std::span<const Vec3> grid_velocity_of_face = inputs.grid_velocity;
+  // Both sides from the tables (global cells): a side may live on another rank.
+  auto w = [&](Index cell) -> const Primitive& { return table_w_[table_slot_of_cell_[cell]]; };
+  auto velocity_of_face = [&](Index f) -> const Vec3& {
+    return table_face_velocity_[table_face_slot_[f - global_.interior_face_count]];
+  };
   const double inverse_dt = options.physical_time_step > 0.0 ? 1.0 / options.physical_time_step : 0.0;
   auto state_at = [&](Index cell, const Vec3& x) {
-    Primitive state = w[cell];
+    Primitive state = w(cell);
     if (!options.second_order) return state;
-    const auto& gradient = interface_gradient_[static_cast<std::size_t>(interface_cell_slot_[cell])];
-    const Vec3 d = x - mesh_.cell_centroid[cell];
+    const auto& gradient = table_gradient_[table_slot_of_cell_[cell]];
+    const Vec3 d = x - global_.cell_centroid[cell];
     for (int k = 0; k < variable_count; ++k) state[k] += gradient[k].dot(d);
     return state;
   };
 #pragma omp parallel for schedule(static)
-  for (Index k = 0; k < piece_count; ++k) {
+  for (Index i = 0; i < active_count; ++i) {
+    const Index k = active_pieces_[i];
     const OverlapPiece& p = pieces[k];
     const double area = p.area_vector.norm();
     if (!(area > 0.0)) {
@@ -287,20 +432,20 @@ void SlidingMotion::evaluate_piece_fluxes(const InterfaceFluxInputs& inputs) {
     if (p.cell_b >= 0) {
       right = state_at(p.cell_b, p.centroid);
       if (!(left[0] > 0.0 && left[4] > 0.0 && right[0] > 0.0 && right[4] > 0.0)) {
-        left = w[p.cell_a];
-        right = w[p.cell_b];
+        left = w(p.cell_a);
+        right = w(p.cell_b);
       }
     } else {
-      if (!(left[0] > 0.0 && left[4] > 0.0)) left = w[p.cell_a];
+      if (!(left[0] > 0.0 && left[4] > 0.0)) left = w(p.cell_a);
       right = slip_wall_ghost(left, n, grid_speed);
     }
     // The relative Mach number of the low-Mach fix with the mean x_dot of the two sides (a rotor
     // zone's side moves tangentially, the other does not).
     const Vec3 grid_velocity = p.face_b >= 0
-                                   ? Vec3(0.5 * (grid_velocity_of_face[p.face_a] + grid_velocity_of_face[p.face_b]))
-                                   : grid_velocity_of_face[p.face_a];
-    const double volume = p.cell_b >= 0 ? std::min(mesh_.cell_volume[p.cell_a], mesh_.cell_volume[p.cell_b])
-                                        : mesh_.cell_volume[p.cell_a];
+                                   ? Vec3(0.5 * (velocity_of_face(p.face_a) + velocity_of_face(p.face_b)))
+                                   : velocity_of_face(p.face_a);
+    const double volume = p.cell_b >= 0 ? std::min(global_.cell_volume[p.cell_a], global_.cell_volume[p.cell_b])
+                                        : global_.cell_volume[p.cell_a];
     const RoeOptions roe{options.entropy_fix, options.low_mach_fix, std::cbrt(volume) * inverse_dt};
     const RiemannFlux result = roe_flux(left, right, n, area, grid_speed, roe, grid_velocity);
     pieces_.flux[k] = result.flux;
@@ -312,7 +457,11 @@ std::size_t SlidingMotion::bytes_allocated() const {
   return MeshMotion::bytes_allocated() + bytes_of(unrotated_to_face_) + bytes_of(unrotated_weight_) +
          bytes_of(interface_faces_) + bytes_of(interface_slot_of_face_) + bytes_of(across_offset_) +
          bytes_of(across_cell_) + bytes_of(across_weight_) + bytes_of(interface_cells_) +
-         bytes_of(interface_cell_slot_) + bytes_of(interface_gradient_);
+         bytes_of(interface_cell_slot_) + bytes_of(interface_gradient_) + bytes_of(global_grid_speed_) +
+         bytes_of(local_cell_of_global_) + bytes_of(table_cell_) + bytes_of(table_slot_of_cell_) + bytes_of(table_w_) +
+         bytes_of(table_gradient_) + bytes_of(table_face_slot_) + bytes_of(table_face_) +
+         bytes_of(table_face_velocity_) + bytes_of(owned_table_slot_) + bytes_of(gather_order_) +
+         bytes_of(active_pieces_);
 }
 
 }  // namespace cfd

@@ -32,6 +32,13 @@ Solver::Solver(SlidingMesh& sliding, const SolverConfig& config)
 Solver::Solver(const Mesh& part_mesh, const SolverConfig& config, const SolverPart& part)
     : Solver(part_mesh, config, [&](const CellStencil&) { return std::make_unique<RigidMotion>(part_mesh); }, &part) {}
 
+Solver::Solver(Mesh& part_mesh, SlidingMesh& sliding, const SolverConfig& config, const SolverPart& part)
+    : Solver(part_mesh, config,
+             [&](const CellStencil& stencil) {
+               return std::make_unique<SlidingMotion>(sliding, stencil, &part_mesh, &*part_);
+             },
+             &part) {}
+
 Solver::Solver(const Mesh& mesh, const SolverConfig& config, const MotionFactory& make_motion, const SolverPart* part)
     : mesh_(mesh),
       config_(config),

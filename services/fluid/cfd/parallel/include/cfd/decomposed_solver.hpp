@@ -1,10 +1,13 @@
 #pragma once
-// The Euler solver over MPI ranks (issue 11 item 1, rigid meshes): every rank runs cfd::Solver
+// The Euler solver over MPI ranks (issue 11 items 1 and 2): every rank runs cfd::Solver
 // on its part of the decomposed mesh (its owned cells and two halo layers, cfd/partition.hpp)
 // and updates only its owned cells; the halo is exchanged before every residual evaluation
 // (cfd::HaloExchange) and the sums over cells are made of the same block sums as on one rank
 // (cfd/solver.hpp). So the residual history, the loads and the flow are identical bit for bit
-// to the undecomposed solver's on the same mesh, for any number of ranks.
+// to the undecomposed solver's on the same mesh, for any number of ranks. With a sliding mesh
+// every rank also turns the whole mesh and computes its interfaces whole, and the interface
+// cells' states and gradients are gathered from their owners for the overlap pieces
+// (cfd/mesh_motion.hpp, SlidingMotion).
 //   in:  the global mesh (every rank holds it: it is read once per rank), a SolverConfig, an MPI
 //        communicator (rank r solves part r)
 //   out: per rank its Solver; collectively the flow in the global cell order and the patch
@@ -29,7 +32,8 @@ namespace cfd {
 class HaloExchange;
 
 // The solver's RankCoupling over MPI: halo exchanges of any width through HaloExchange (one per
-// width, made on first use), sums and minima through MPI_Allreduce.
+// width, made on first use), sums and minima through MPI_Allreduce, gathers through
+// MPI_Allgatherv.
 class MpiRankCoupling final : public RankCoupling {
  public:
   MpiRankCoupling(MPI_Comm comm, const MeshPart& part);
@@ -40,6 +44,7 @@ class MpiRankCoupling final : public RankCoupling {
   void exchange_halo(std::span<double> values, int width) override;
   void sum_over_ranks(std::span<double> values) override;
   double min_over_ranks(double value) override;
+  std::vector<double> all_gather(std::span<const double> mine) override;
 
  private:
   MPI_Comm comm_;
@@ -53,12 +58,18 @@ class DecomposedSolver {
   // decomposition_block_size(config) and `weights`) and builds this rank's Solver on its part.
   // Throws std::invalid_argument if the mesh has fewer blocks than there are ranks.
   DecomposedSolver(MPI_Comm comm, const Mesh& global, const SolverConfig& config, const PartitionWeights& weights = {});
+  // The same for a sliding mesh (every rank holds its own copy of the whole mesh: each turns it
+  // and computes its interfaces whole; cfd/mesh_motion.hpp's SlidingMotion). `sliding` must
+  // outlive this object and changes only through its solver.
+  DecomposedSolver(MPI_Comm comm, SlidingMesh& sliding, const SolverConfig& config,
+                   const PartitionWeights& weights = {});
   DecomposedSolver(const DecomposedSolver&) = delete;
   DecomposedSolver& operator=(const DecomposedSolver&) = delete;
 
   Solver& solver() { return *solver_; }
   const Solver& solver() const { return *solver_; }
   const MeshPart& part() const { return part_; }
+  const std::vector<int>& cell_part() const { return cell_part_; }  // the rank of every global cell
 
   // The state of every cell of the global mesh (one per cell, global order): this rank takes
   // its part's cells of it (owned and halo).
@@ -73,9 +84,12 @@ class DecomposedSolver {
  private:
   MPI_Comm comm_;
   Index global_cell_count_;
+  std::vector<int> cell_part_;  // the rank of every global cell
   MeshPart part_;
   MpiRankCoupling coupling_;
   std::unique_ptr<Solver> solver_;
+
+  SolverPart solver_part();
 };
 
 }  // namespace cfd

@@ -28,6 +28,7 @@
 #include "cfd/gradients.hpp"
 #include "cfd/mesh.hpp"
 #include "cfd/physics.hpp"
+#include "cfd/rank_coupling.hpp"
 #include "cfd/residual.hpp"
 #include "cfd/sliding_interface.hpp"
 
@@ -35,6 +36,7 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -109,7 +111,7 @@ class MeshMotion {
   virtual void refresh(const MovingGeometry& moving, bool only_if_stale) = 0;
 
   // The ghost states of the interface faces, for the gradients (after compute_boundary_values).
-  virtual void interface_ghosts(std::span<const Primitive> cell_w, std::span<Primitive> boundary_w) const = 0;
+  virtual void interface_ghosts(std::span<const Primitive> cell_w, std::span<Primitive> boundary_w) = 0;
   // The interface faces' own fluxes replaced by the pieces' (after compute_face_fluxes).
   virtual void interface_fluxes(const InterfaceFluxInputs& inputs, std::span<Conserved> face_flux,
                                 std::span<double> face_wave_area) = 0;
@@ -133,7 +135,7 @@ class RigidMotion final : public MeshMotion {
   void set_zone_angles(std::span<const double> angles) override;
   void advance(double, const MovingGeometry&) override {}
   void refresh(const MovingGeometry&, bool) override {}
-  void interface_ghosts(std::span<const Primitive>, std::span<Primitive>) const override {}
+  void interface_ghosts(std::span<const Primitive>, std::span<Primitive>) override {}
   void interface_fluxes(const InterfaceFluxInputs&, std::span<Conserved>, std::span<double>) override {}
 
  private:
@@ -144,10 +146,22 @@ class RigidMotion final : public MeshMotion {
 // recomputes the interfaces' overlap pieces, the grid speeds and the gradient stencils of the
 // cells that moved or touch an interface; the pieces' fluxes go to their two cells (+ to side
 // A, - to side B). `sliding` must outlive this object and changes only through it.
+//
+// On one rank of a decomposed mesh (part_mesh and part given; issue 11 item 2): `sliding` is the
+// whole mesh, held by every rank, and its interfaces (rotation, clipping, closure) are computed
+// whole on every rank, the same bits everywhere; the part mesh's geometry is copied from it
+// after every turn. Across the interfaces the two sides of a piece may live on different ranks:
+// the states of all interface cells (and, second order, their limited gradients) are gathered
+// from their owners into tables indexed by interface cell, once per residual evaluation each,
+// and the ghosts and piece fluxes read the tables. One rank reads the same tables (filled from
+// its own arrays), so the bits are the same for any number of ranks. Each rank evaluates the
+// pieces with a side that it owns. (The interface geometry is not yet decomposed: every rank
+// does all of it.)
 class SlidingMotion final : public MeshMotion {
  public:
-  // stencil: the solver's, as built for the mesh at its current angles.
-  SlidingMotion(SlidingMesh& sliding, const CellStencil& stencil);
+  // stencil: the solver's, as built for the mesh (the part mesh) at its current angles.
+  SlidingMotion(SlidingMesh& sliding, const CellStencil& stencil, Mesh* part_mesh = nullptr,
+                const SolverPart* part = nullptr);
   void set_frame_motion(const Vec3& velocity, const Vec3& angular_velocity, const MovingGeometry& moving) override;
   void set_zone_angular_speeds(std::span<const double> angular_speed) override;
   std::size_t rotating_zone_count() const override { return sliding_.rotating_zones().size(); }
@@ -155,7 +169,7 @@ class SlidingMotion final : public MeshMotion {
   void set_zone_angles(std::span<const double> angles) override;
   void advance(double dt, const MovingGeometry& moving) override;
   void refresh(const MovingGeometry& moving, bool only_if_stale) override;
-  void interface_ghosts(std::span<const Primitive> cell_w, std::span<Primitive> boundary_w) const override;
+  void interface_ghosts(std::span<const Primitive> cell_w, std::span<Primitive> boundary_w) override;
   void interface_fluxes(const InterfaceFluxInputs& inputs, std::span<Conserved> face_flux,
                         std::span<double> face_wave_area) override;
   std::size_t bytes_allocated() const override;
@@ -164,23 +178,50 @@ class SlidingMotion final : public MeshMotion {
   // The parts of refresh: the whole x_dot per face; the rotating cells' normals and stencils;
   // the pieces per cell and the cells across every interface face; the interface cells'
   // least-squares weights.
-  void update_grid_velocity(std::span<Vec3> grid_velocity) const;
+  void update_grid_velocity(std::span<Vec3> grid_velocity);
   void rotate_stencils(const MovingGeometry& moving) const;
   void index_pieces();
   void recompute_interface_least_squares(const MovingGeometry& moving) const;
   // The limited gradient of every interface cell, recovered from its MUSCL states.
   void recover_interface_gradients(const InterfaceFluxInputs& inputs);
   void evaluate_piece_fluxes(const InterfaceFluxInputs& inputs);
+  // Decomposed: the part mesh's geometry and grid speeds copied from the turned whole mesh.
+  void copy_global_geometry(const MovingGeometry& moving);
+  // x_dot at x of a face of rotating zone z (-1: none) [c].
+  Vec3 grid_velocity_at(const Vec3& x, int z) const;
+  int zone_of(Index local_cell) const { return sliding_.rotating_zone_of_cell(global_cell(local_cell)); }
+  Index global_cell(Index c) const { return part_ ? part_->global_cell[c] : c; }
+  Index global_face(Index f) const { return part_ ? part_->global_face[f] : f; }
+  // The tables of the interface cells' states and gradients, from their owners.
+  void fill_state_table(std::span<const Primitive> cell_w);
+  void fill_gradient_table();
 
   SlidingMesh& sliding_;
-  const Mesh& mesh_;
+  const Mesh& global_;   // sliding_.mesh()
+  Mesh* part_mesh_;      // the part mesh (decomposed), null on one rank
+  const Mesh& mesh_;     // the mesh the solver works on: the part mesh, or the whole
+  std::optional<SolverPart> part_;
+  std::vector<double> global_grid_speed_;   // decomposed: x_dot.n of every global face [c]
+  std::vector<Index> local_cell_of_global_; // decomposed: -1 where not held
+  // The interface cells of the whole mesh (owners of interface faces, in face order) and the
+  // tables indexed like them; the interface faces of the whole mesh and their x_dot.
+  std::vector<Index> table_cell_;
+  std::vector<Index> table_slot_of_cell_;   // per global cell, -1 if none
+  std::vector<Primitive> table_w_;
+  std::vector<std::array<Vec3, variable_count>> table_gradient_;
+  std::vector<Index> table_face_slot_;      // per global boundary face, -1 if not an interface face
+  std::vector<Index> table_face_;
+  std::vector<Vec3> table_face_velocity_;
+  std::vector<Index> owned_table_slot_;     // decomposed: the slots this rank owns, ascending
+  std::vector<Index> gather_order_;         // decomposed: slots by (owning rank, slot)
+  std::vector<Index> active_pieces_;        // pieces with a side this rank owns (all on one rank)
   Vec3 frame_velocity_ = Vec3::Zero();          // [c]
   Vec3 frame_angular_velocity_ = Vec3::Zero();  // [c/L]
   bool stale_ = false;  // the motion or the angles changed since the last refresh
   std::vector<Vec3> unrotated_to_face_, unrotated_weight_;  // stencil vectors at zero angles
   std::vector<Index> interface_faces_;         // boundary faces of interface patches
   std::vector<Index> interface_slot_of_face_;  // per face: index in interface_faces_, -1 if none
-  std::vector<Index> across_offset_;           // CSR per interface face: cells across, overlap weights
+  std::vector<Index> across_offset_;           // CSR per interface face: cells across (global), overlap weights
   std::vector<Index> across_cell_;
   std::vector<double> across_weight_;
   std::vector<Index> interface_cells_;         // cells with an interface face

@@ -23,7 +23,9 @@
 // cells are computed locally, from the same inputs as on one rank: the same bits); pass 4 runs
 // over the owned cells only. Nothing else needs fresh halo values: the LU-SGS sweeps couple
 // only cells of one block (block Jacobi between blocks, lusgs.hpp), and a rank owns whole
-// blocks. The parts are made of whole blocks of cell_block_size cells (and of LU-SGS blocks)
+// blocks. On a sliding mesh the overlap pieces read the interface cells' states and gradients
+// from tables gathered from their owners (SlidingMotion, cfd/mesh_motion.hpp). The parts are
+// made of whole blocks of cell_block_size cells (and of LU-SGS blocks)
 // in the global order, so every sum over cells is the same sum of the same block sums, and
 // every LU-SGS block the same sweep, for any number of ranks: results are identical bit for bit.
 
@@ -34,6 +36,7 @@
 #include "cfd/mesh.hpp"
 #include "cfd/mesh_motion.hpp"
 #include "cfd/physics.hpp"
+#include "cfd/rank_coupling.hpp"
 #include "cfd/residual.hpp"
 #include "cfd/sliding_interface.hpp"
 
@@ -97,30 +100,6 @@ struct PatchLoads {
 // least common multiple of cell_block_size and, with LU-SGS, its block_size.
 Index decomposition_block_size(const SolverConfig& config);
 
-// What couples the ranks of a decomposed mesh, behind an interface so that the solver does not
-// depend on MPI (cfd/parallel implements it with cfd::HaloExchange and collectives). Every
-// call is collective: all ranks make it, in the same order.
-class RankCoupling {
- public:
-  virtual ~RankCoupling() = default;
-  // The halo cells' entries of `values` (width doubles per local cell) set to their owners'.
-  virtual void exchange_halo(std::span<double> values, int width) = 0;
-  // Every entry replaced by its sum over the ranks (the solver gives each entry nonzero on one
-  // rank only, so the sum is that value, exactly).
-  virtual void sum_over_ranks(std::span<double> values) = 0;
-  virtual double min_over_ranks(double value) = 0;
-};
-
-// One rank's share of a decomposed mesh, for Solver(part_mesh, config, SolverPart): per local
-// cell whether this rank owns it and its global index (ascending: the global order is kept),
-// and the global mesh's cell count. The spans and the coupling must outlive the solver.
-struct SolverPart {
-  std::span<const char> owned;
-  std::span<const Index> global_cell;
-  Index global_cell_count = 0;
-  RankCoupling* coupling = nullptr;
-};
-
 class Solver {
  public:
   // The state starts as the paper's fluid at rest (rho = 1, p = 1/gamma, u = 0), the far-field
@@ -140,6 +119,10 @@ class Solver {
   // decomposition_block_size(config) cells, and (as for any rigid mesh) if the part mesh has
   // sliding interfaces: those are not decomposed yet.
   Solver(const Mesh& part_mesh, const SolverConfig& config, const SolverPart& part);
+  // One rank's part of a decomposed sliding mesh: `sliding` is the whole mesh (every rank holds
+  // it; its interfaces are computed whole), part_mesh this rank's part of it, which the solver
+  // keeps turned with it (SlidingMotion). The part needs all of SolverPart's fields.
+  Solver(Mesh& part_mesh, SlidingMesh& sliding, const SolverConfig& config, const SolverPart& part);
 
   // The angular speed of each rotating zone of the sliding mesh [rad per time unit], by which
   // the next step() turns it (e.g. the commanded rotor speeds).
