@@ -3,7 +3,8 @@
 // threads on this machine: run it under mpirun with -np N and OMP_NUM_THREADS=T. Every rotor
 // zone spins at --rotor-speed from a fluid at rest, with the bus step of the turn scenario; each
 // timed step is the slowest rank's. One JSON line on stdout (rank 0), progress on stderr; the
-// last residual also in hexadecimal, which must be the same for any rank count.
+// last residual also in hexadecimal, which must be the same for any rank count, and the largest
+// rank's peak memory (it holds the whole mesh besides its part).
 //   mpirun -np N decomposed_step_bench --mesh-dir DIR [--steps 4] [--iterations 3] [--rotor-speed 300]
 #include "cfd/decomposed_solver.hpp"
 #include "flight/scenario.hpp"
@@ -14,6 +15,7 @@
 #include <CLI/CLI.hpp>
 #include <mpi.h>
 #include <omp.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -30,6 +32,13 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 double max_over_ranks(double value) {
   MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   return value;
+}
+
+// [MB] this process's peak resident memory.
+double peak_memory_MB() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in kB on Linux
 }
 
 int run(int argc, char** argv, int rank, int ranks) {
@@ -82,12 +91,13 @@ int run(int argc, char** argv, int rank, int ranks) {
     residual = report.last_residual;
     if (rank == 0) std::fprintf(stderr, "step %d: %.3f s, residual %.3e\n", step + 1, step_s, residual);
   }
+  const double memory_MB = max_over_ranks(peak_memory_MB());
   if (rank == 0)
     std::printf("{\"bench\": \"decomposed_step\", \"mesh_dir\": \"%s\", \"cells\": %d, \"ranks\": %d, \"threads\": %d, "
                 "\"max_cells_per_rank\": %.0f, \"iterations\": %d, \"implicit\": %s, \"steps\": %d, \"step_s\": %.4f, "
-                "\"interface_update_s\": %.4f, \"last_residual\": %.6e, \"last_residual_bits\": \"%a\"}\n",
+                "\"interface_update_s\": %.4f, \"last_residual\": %.6e, \"last_residual_bits\": \"%a\", \"setup_s\": %.1f, \"max_rank_memory_MB\": %.0f}\n",
                 mesh_dir.c_str(), sliding.mesh().cell_count(), ranks, omp_get_max_threads(), max_owned, iterations,
-                implicit ? "true" : "false", steps, total_s / steps, interface_s / steps, residual, residual);
+                implicit ? "true" : "false", steps, total_s / steps, interface_s / steps, residual, residual, setup_s, memory_MB);
   return 0;
 }
 

@@ -17,3 +17,11 @@ foreach(suite halo_exchange:HaloExchange decomposed_solver:DecomposedSolver)
     set_tests_properties(Parallel.${name}_on_${ranks}_ranks PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT 170)
   endforeach()
 endforeach()
+# Hybrid: the decomposed solver with two OpenMP threads a rank (its loops over blocks, pieces
+# and faces threaded as on one rank), still equal to the undecomposed solver bit for bit.
+add_test(NAME Parallel.decomposed_solver_on_2_ranks_of_2_threads
+         COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root --mca btl self,vader
+                 --mca btl_vader_single_copy_mechanism none ${MPIEXEC_NUMPROC_FLAG} 2
+                 $<TARGET_FILE:parallel_tests> --gtest_filter=DecomposedSolver.*)
+set_tests_properties(Parallel.decomposed_solver_on_2_ranks_of_2_threads PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2"
+                     TIMEOUT 170)

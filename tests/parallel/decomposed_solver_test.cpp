@@ -21,6 +21,8 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <memory>
+#include <utility>
 #include <stdexcept>
 
 namespace cfd {
@@ -212,6 +214,124 @@ TEST(DecomposedSolver, SpinningZonesFirstOrderEqualsOneRankBitForBit) {
   SolverConfig config = small_blocks();
   config.second_order = false;
   expect_decomposed_sliding_equals_serial(config, 2);
+}
+
+// A flow state gathered on rank 0 of `comm`, on every rank of it.
+Solver::FlowState broadcast(Solver::FlowState state, Index cells, MPI_Comm comm) {
+  state.q.resize(static_cast<std::size_t>(cells));
+  state.q_n.resize(static_cast<std::size_t>(cells));
+  MPI_Bcast(state.q.data(), cells * variable_count, MPI_DOUBLE, 0, comm);
+  MPI_Bcast(state.q_n.data(), cells * variable_count, MPI_DOUBLE, 0, comm);
+  double scalars[3] = {state.time, state.previous_dt, static_cast<double>(state.completed_steps)};
+  MPI_Bcast(scalars, 3, MPI_DOUBLE, 0, comm);
+  int angles = static_cast<int>(state.zone_angles.size());
+  MPI_Bcast(&angles, 1, MPI_INT, 0, comm);
+  state.zone_angles.resize(static_cast<std::size_t>(angles));
+  MPI_Bcast(state.zone_angles.data(), angles, MPI_DOUBLE, 0, comm);
+  state.time = scalars[0];
+  state.previous_dt = scalars[1];
+  state.completed_steps = static_cast<int>(scalars[2]);
+  return state;
+}
+
+// A checkpoint of a decomposed run restores on another number of ranks and goes on bit for bit
+// (issue 11 item 4 at the solver's level): 2 steps on `first_ranks` ranks, the flow state
+// gathered, then 2 more on `second_ranks`, against 4 steps of the undecomposed solver.
+// make(comm) builds the decomposed solver (and whatever mesh it turns) on a communicator.
+template <class MakeSerial, class MakeDecomposed>
+void expect_resume_equals_serial(MakeSerial make_serial, MakeDecomposed make_decomposed, const Mesh& mesh,
+                                 int first_ranks, int second_ranks) {
+  const Vec3 velocity(0.04, -0.02, 0.01), angular_velocity(0.1, -0.2, 0.15);
+  auto set_up = [&](Solver& s) {
+    s.set_free_stream(wind);
+    s.set_state(pulse);
+    s.set_rigid_motion(velocity, angular_velocity);
+  };
+  auto serial_holder = make_serial();
+  Solver& serial = serial_holder->solver();
+  set_up(serial);
+  std::vector<IterationReport> serial_reports;
+  for (int step = 0; step < 4; ++step) serial_reports.push_back(serial.step(0.05));
+
+  auto on_first = [&](int ranks_wanted) {
+    MPI_Comm comm = MPI_COMM_NULL;
+    MPI_Comm_split(MPI_COMM_WORLD, rank() < ranks_wanted ? 0 : MPI_UNDEFINED, rank(), &comm);
+    return comm;
+  };
+  MPI_Comm first_comm = on_first(first_ranks);
+  Solver::FlowState checkpoint;
+  if (first_comm != MPI_COMM_NULL) {
+    auto first = make_decomposed(first_comm);
+    set_up(first->decomposed().solver());
+    for (int step = 0; step < 2; ++step) expect_same_report(serial_reports[step], first->decomposed().solver().step(0.05), step);
+    checkpoint = first->decomposed().flow_state(0);
+  }
+  checkpoint = broadcast(checkpoint, mesh.cell_count(), MPI_COMM_WORLD);  // world rank 0 is the first run's root
+  MPI_Comm second_comm = on_first(second_ranks);
+  if (second_comm != MPI_COMM_NULL) {
+    auto second = make_decomposed(second_comm);
+    set_up(second->decomposed().solver());
+    second->decomposed().restore_flow_state(checkpoint);
+    for (int step = 2; step < 4; ++step)
+      expect_same_report(serial_reports[step], second->decomposed().solver().step(0.05), step);
+    const std::vector<Conserved> gathered = second->decomposed().gather_conserved(0);
+    if (rank() == 0) {
+      Index differing = 0;
+      for (Index c = 0; c < mesh.cell_count(); ++c)
+        for (int k = 0; k < variable_count; ++k) differing += bits(gathered[c][k]) != bits(serial.conserved()[c][k]);
+      EXPECT_EQ(differing, 0) << "checkpointed on " << first_ranks << " ranks, resumed on " << second_ranks;
+    }
+  }
+  for (MPI_Comm* comm : {&first_comm, &second_comm})
+    if (*comm != MPI_COMM_NULL) MPI_Comm_free(comm);
+}
+
+// Holders that keep a solver's mesh alive beside it.
+struct SerialRigid {
+  explicit SerialRigid(const Mesh& m, const SolverConfig& c) : s(m, c) {}
+  Solver& solver() { return s; }
+  Solver s;
+};
+struct DecomposedRigid {
+  DecomposedRigid(MPI_Comm comm, const Mesh& m, const SolverConfig& c) : d(comm, m, c) {}
+  DecomposedSolver& decomposed() { return d; }
+  DecomposedSolver d;
+};
+struct SerialSliding {
+  SerialSliding(const Mesh& m, const SolverConfig& c) : sliding(Mesh(m), spinning_zones()), s(sliding, c) {}
+  Solver& solver() { return s; }
+  SlidingMesh sliding;
+  Solver s;
+};
+struct DecomposedSliding {
+  DecomposedSliding(MPI_Comm comm, const Mesh& m, const SolverConfig& c)
+      : sliding(Mesh(m), spinning_zones()), d(comm, sliding, c) {}
+  DecomposedSolver& decomposed() { return d; }
+  SlidingMesh sliding;
+  DecomposedSolver d;
+};
+
+TEST(DecomposedSolver, ACheckpointResumesOnAnotherRankCountBitForBit) {
+  const Mesh mesh = wind_tunnel();
+  const SolverConfig config = small_blocks();
+  const int fewer = std::max(1, ranks() - 1);
+  for (const auto& [first, second] : {std::pair{fewer, ranks()}, std::pair{ranks(), fewer}})
+    expect_resume_equals_serial([&] { return std::make_unique<SerialRigid>(mesh, config); },
+                                [&](MPI_Comm comm) { return std::make_unique<DecomposedRigid>(comm, mesh, config); },
+                                mesh, first, second);
+}
+
+TEST(DecomposedSolver, ASpinningCheckpointResumesOnAnotherRankCountBitForBit) {
+  const Mesh mesh = rotor_box();
+  SolverConfig config = small_blocks();
+  config.pseudo_time_solver = PseudoTimeSolver::lusgs;
+  config.lusgs.block_size = 64;
+  config.cfl = 20.0;
+  const int fewer = std::max(1, ranks() - 1);
+  for (const auto& [first, second] : {std::pair{fewer, ranks()}, std::pair{ranks(), fewer}})
+    expect_resume_equals_serial([&] { return std::make_unique<SerialSliding>(mesh, config); },
+                                [&](MPI_Comm comm) { return std::make_unique<DecomposedSliding>(comm, mesh, config); },
+                                mesh, first, second);
 }
 
 TEST(DecomposedSolver, PartsThatSplitABlockAreRefused) {

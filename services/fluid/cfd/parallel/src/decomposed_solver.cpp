@@ -95,22 +95,42 @@ SolverPart DecomposedSolver::solver_part() {
                     part_.global_node, cell_part_, rank_of(comm_)};
 }
 
-void DecomposedSolver::set_conserved(std::span<const Conserved> global_q) {
-  if (static_cast<Index>(global_q.size()) != global_cell_count_)
-    throw std::invalid_argument("DecomposedSolver::set_conserved: " + std::to_string(global_q.size()) +
+std::vector<Conserved> DecomposedSolver::local_slice(std::span<const Conserved> global, const char* what) const {
+  if (static_cast<Index>(global.size()) != global_cell_count_)
+    throw std::invalid_argument(std::string("DecomposedSolver::") + what + ": " + std::to_string(global.size()) +
                                 " states for a mesh of " + std::to_string(global_cell_count_) + " cells");
   std::vector<Conserved> local;
   local.reserve(part_.global_cell.size());
-  for (const Index g : part_.global_cell) local.push_back(global_q[g]);
-  solver_->set_conserved(local);
+  for (const Index g : part_.global_cell) local.push_back(global[g]);
+  return local;
 }
 
-std::vector<Conserved> DecomposedSolver::gather_conserved(int root) const {
+void DecomposedSolver::set_conserved(std::span<const Conserved> global_q) {
+  solver_->set_conserved(local_slice(global_q, "set_conserved"));
+}
+
+std::vector<Conserved> DecomposedSolver::gather_conserved(int root) const { return gather_owned(solver_->conserved(), root); }
+
+Solver::FlowState DecomposedSolver::flow_state(int root) const {
+  Solver::FlowState state = solver_->flow_state();  // time, steps and angles: the same on every rank
+  state.q = gather_owned(state.q, root);
+  state.q_n = gather_owned(state.q_n, root);
+  return state;
+}
+
+void DecomposedSolver::restore_flow_state(const Solver::FlowState& global) {
+  Solver::FlowState local = global;
+  local.q = local_slice(global.q, "restore_flow_state");
+  local.q_n = local_slice(global.q_n, "restore_flow_state");
+  solver_->restore_flow_state(local);
+}
+
+std::vector<Conserved> DecomposedSolver::gather_owned(const std::vector<Conserved>& q, int root) const {
+  if (q.empty()) return {};  // q_n of a steady run: empty on every rank
   // Owned cells ascending in global index on every rank: the gathered pieces, with their
   // global indices, interleave into the global order.
   std::vector<Index> mine_index;
   std::vector<double> mine;
-  const std::vector<Conserved>& q = solver_->conserved();
   for (std::size_t i = 0; i < part_.owned.size(); ++i)
     if (part_.owned[i]) {
       mine_index.push_back(part_.global_cell[i]);

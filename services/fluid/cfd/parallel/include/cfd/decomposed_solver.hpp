@@ -77,6 +77,12 @@ class DecomposedSolver {
   // Collective: the owned cells' states of all ranks in the global cell order, on rank `root`
   // (empty on the others).
   std::vector<Conserved> gather_conserved(int root = 0) const;
+  // Collective: what a checkpoint needs (Solver::FlowState) with the states of the whole mesh in
+  // the global cell order, on rank `root` (the cell states empty on the others). A flow state so
+  // gathered restores on any number of ranks (restore_flow_state) and goes on bit for bit.
+  Solver::FlowState flow_state(int root = 0) const;
+  // A flow state of the whole mesh (every rank passes the same): this rank takes its part's cells.
+  void restore_flow_state(const Solver::FlowState& global);
   // Collective: Solver::patch_loads of the global patch, every wall face's loads taken from the
   // rank that owns its cell and summed in the global face order, on every rank.
   PatchLoads patch_loads(std::size_t patch_index, const Vec3& moment_point, double reference_pressure = 0.0) const;
@@ -90,6 +96,9 @@ class DecomposedSolver {
   std::unique_ptr<Solver> solver_;
 
   SolverPart solver_part();
+  // The states of this rank's owned cells gathered to `root` in the global order (collective).
+  std::vector<Conserved> gather_owned(const std::vector<Conserved>& local, int root) const;
+  std::vector<Conserved> local_slice(std::span<const Conserved> global, const char* what) const;
 };
 
 }  // namespace cfd
