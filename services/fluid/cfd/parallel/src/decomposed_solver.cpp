@@ -47,15 +47,22 @@ MpiRankCoupling::MpiRankCoupling(MPI_Comm comm, const MeshPart& part) : comm_(co
 
 MpiRankCoupling::~MpiRankCoupling() = default;
 
-void MpiRankCoupling::exchange_halo(std::span<double> values, int width) {
+void MpiRankCoupling::start_halo(std::span<double> values, int width) {
+  if (under_way_) throw std::logic_error("MpiRankCoupling::start_halo: the previous exchange has not finished");
   auto it = std::find_if(exchanges_.begin(), exchanges_.end(), [&](const auto& e) { return e.first == width; });
   if (it == exchanges_.end()) {
     exchanges_.emplace_back(width, std::make_unique<HaloExchange>(comm_, part_, width));
     it = exchanges_.end() - 1;
   }
-  // (Blocking for now: the solver has no interior work to overlap it with yet.)
   it->second->start(values);
-  it->second->finish();
+  under_way_ = it->second.get();
+}
+
+void MpiRankCoupling::finish_halo() {
+  if (!under_way_) throw std::logic_error("MpiRankCoupling::finish_halo: no exchange under way");
+  HaloExchange* exchange = under_way_;
+  under_way_ = nullptr;
+  exchange->finish();
 }
 
 void MpiRankCoupling::sum_over_ranks(std::span<double> values) {

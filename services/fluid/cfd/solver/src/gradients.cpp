@@ -153,11 +153,12 @@ inline void limited_gradient_of_cell(Index c, const CellStencil& stencil, const 
 
 template <LimiterKind kind>
 void reconstruct(const Mesh& mesh, const CellStencil& stencil, const Primitive* w, const Primitive* wb,
-                 double venkatakrishnan_k, Primitive* entry_state) {
-  const Index cells = mesh.cell_count();
+                 double venkatakrishnan_k, Primitive* entry_state, std::span<const Index> only) {
+  const Index cells = only.empty() ? mesh.cell_count() : static_cast<Index>(only.size());
   const double k3 = venkatakrishnan_k * venkatakrishnan_k * venkatakrishnan_k;
 #pragma omp parallel for schedule(static)
-  for (Index c = 0; c < cells; ++c) {
+  for (Index i = 0; i < cells; ++i) {
+    const Index c = only.empty() ? i : only[i];
     // eps^2 = (K h)^3 with h the cube root of the volume.
     const double eps2 = kind == LimiterKind::venkatakrishnan ? k3 * mesh.cell_volume[c] : 0.0;
     limited_gradient_of_cell<kind>(c, stencil, w, wb, eps2, entry_state);
@@ -168,22 +169,22 @@ void reconstruct(const Mesh& mesh, const CellStencil& stencil, const Primitive* 
 
 void reconstruct_face_states(const Mesh& mesh, const CellStencil& stencil, std::span<const Primitive> cell_w,
                              std::span<const Primitive> boundary_w, const GradientOptions& options,
-                             std::span<Primitive> entry_state) {
+                             std::span<Primitive> entry_state, std::span<const Index> only) {
   const Primitive* w = cell_w.data();
   const Primitive* wb = boundary_w.data();
   const double k = options.venkatakrishnan_k;
   Primitive* out = entry_state.data();
   switch (options.limiter) {
     case LimiterKind::none:
-      return reconstruct<LimiterKind::none>(mesh, stencil, w, wb, k, out);
+      return reconstruct<LimiterKind::none>(mesh, stencil, w, wb, k, out, only);
     case LimiterKind::barth_jespersen:
-      return reconstruct<LimiterKind::barth_jespersen>(mesh, stencil, w, wb, k, out);
+      return reconstruct<LimiterKind::barth_jespersen>(mesh, stencil, w, wb, k, out, only);
     case LimiterKind::van_albada_smooth:
-      return reconstruct<LimiterKind::van_albada_smooth>(mesh, stencil, w, wb, k, out);
+      return reconstruct<LimiterKind::van_albada_smooth>(mesh, stencil, w, wb, k, out, only);
     case LimiterKind::venkatakrishnan:
-      return reconstruct<LimiterKind::venkatakrishnan>(mesh, stencil, w, wb, k, out);
+      return reconstruct<LimiterKind::venkatakrishnan>(mesh, stencil, w, wb, k, out, only);
     case LimiterKind::michalak_ollivier_gooch:
-      return reconstruct<LimiterKind::michalak_ollivier_gooch>(mesh, stencil, w, wb, k, out);
+      return reconstruct<LimiterKind::michalak_ollivier_gooch>(mesh, stencil, w, wb, k, out, only);
   }
 }
 

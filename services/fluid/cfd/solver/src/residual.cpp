@@ -47,12 +47,14 @@ inline bool physical(const Primitive& w) { return w[0] > 0.0 && w[4] > 0.0; }
 }  // namespace
 
 void compute_boundary_values(const Mesh& mesh, const FaceGeometry& geometry, std::span<const Primitive> cell_w,
-                             const BoundaryInputs& inputs, std::span<Primitive> boundary_w) {
+                             const BoundaryInputs& inputs, std::span<Primitive> boundary_w,
+                             std::span<const Index> only) {
   const Index first = mesh.interior_face_count;
-  const Index count = mesh.face_count() - first;
+  const Index count = only.empty() ? mesh.face_count() - first : static_cast<Index>(only.size());
 #pragma omp parallel for schedule(static)
-  for (Index b = 0; b < count; ++b) {
-    const Index f = first + b;
+  for (Index i = 0; i < count; ++i) {
+    const Index f = only.empty() ? first + i : only[i];
+    const Index b = f - first;
     const Primitive& interior = cell_w[mesh.face_owner[f]];
     boundary_w[b] = ghost_state(geometry.boundary_kind[b], interior, geometry.unit_normal[f],
                                 inputs.grid_speed_normal[f], inputs.free_stream);
@@ -62,14 +64,15 @@ void compute_boundary_values(const Mesh& mesh, const FaceGeometry& geometry, std
 void compute_face_fluxes(const Mesh& mesh, const CellStencil& stencil, const FaceGeometry& geometry,
                          std::span<const Primitive> cell_w, std::span<const Primitive> entry_state,
                          const BoundaryInputs& inputs, const ResidualOptions& options, std::span<Conserved> face_flux,
-                         std::span<double> face_wave_area) {
+                         std::span<double> face_wave_area, std::span<const Index> only) {
   const Index interior_faces = mesh.interior_face_count;
-  const Index faces = mesh.face_count();
+  const Index faces = only.empty() ? mesh.face_count() : static_cast<Index>(only.size());
   const bool second_order = options.second_order;
   const double inverse_dt = options.physical_time_step > 0.0 ? 1.0 / options.physical_time_step : 0.0;
   const bool moving_tangentially = !inputs.grid_velocity.empty();
 #pragma omp parallel for schedule(static)
-  for (Index f = 0; f < faces; ++f) {
+  for (Index i = 0; i < faces; ++i) {
+    const Index f = only.empty() ? i : only[i];
     const Index owner = mesh.face_owner[f];
     const Vec3& n = geometry.unit_normal[f];
     const double grid_speed = inputs.grid_speed_normal[f];

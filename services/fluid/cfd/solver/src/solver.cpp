@@ -84,6 +84,24 @@ Solver::Solver(const Mesh& mesh, const SolverConfig& config, const MotionFactory
 
   motion_ = make_motion(stencil_);
   motion_->refresh(moving_geometry(), false);
+  if (part_) split_for_the_halo();
+}
+
+void Solver::split_for_the_halo() {
+  const Mesh& m = mesh_;
+  std::vector<char> early(static_cast<std::size_t>(m.cell_count()));
+  for (Index c = 0; c < m.cell_count(); ++c) early[c] = part_->owned[c];
+  for (Index f = 0; f < m.interior_face_count; ++f)
+    if (!part_->owned[m.face_owner[f]] || !part_->owned[m.face_neighbour[f]]) early[m.face_owner[f]] = early[m.face_neighbour[f]] = 0;
+  for (Index f = m.interior_face_count; f < m.face_count(); ++f)
+    if (geometry_.boundary_kind[f - m.interior_face_count] == BoundaryKind::interface) early[m.face_owner[f]] = 0;
+  HaloSplit& s = halo_split_;
+  for (Index c = 0; c < m.cell_count(); ++c) s.cells[early[c] ? 0 : 1].push_back(c);
+  for (Index f = 0; f < m.face_count(); ++f) {
+    const Index n = m.face_neighbour[f];
+    s.faces[early[m.face_owner[f]] && (n < 0 || early[n]) ? 0 : 1].push_back(f);
+  }
+  for (Index f = m.interior_face_count; f < m.face_count(); ++f) s.boundary_faces[part_->owned[m.face_owner[f]] ? 0 : 1].push_back(f);
 }
 
 std::vector<char> Solver::second_layer_cells() const {
@@ -175,10 +193,7 @@ void Solver::restore_flow_state(const FlowState& state) {
 }
 
 void Solver::evaluate_fluxes() {
-  // A decomposed mesh: both halo layers take their owners' primitives (the only exchange).
-  if (part_)
-    part_->coupling->exchange_halo({w_.front().data(), w_.size() * static_cast<std::size_t>(variable_count)},
-                                   variable_count);
+  if (part_) return evaluate_fluxes_overlapping_the_halo();
   const BoundaryInputs inputs{free_stream_, grid_speed_normal_, face_grid_velocity_};
   compute_boundary_values(mesh_, geometry_, w_, inputs, boundary_w_);
   motion_->interface_ghosts(w_, boundary_w_);
@@ -187,6 +202,35 @@ void Solver::evaluate_fluxes() {
                             entry_state_);
   const ResidualOptions options{config_.second_order, config_.entropy_fix, config_.low_mach_fix, current_dt_};
   compute_face_fluxes(mesh_, stencil_, geometry_, w_, entry_state_, inputs, options, face_flux_, face_wave_area_);
+  motion_->interface_fluxes(InterfaceFluxInputs{stencil_, w_, entry_state_, face_grid_velocity_, options}, face_flux_,
+                            face_wave_area_);
+}
+
+// On a decomposed mesh both halo layers take their owners' primitives (the one exchange of an
+// evaluation) while the faces and cells that do not need them are computed; every face and cell
+// is computed from the same inputs as in evaluate_fluxes, so the bits are the same, and the
+// interface ghosts still come after every boundary value.
+void Solver::evaluate_fluxes_overlapping_the_halo() {
+  const BoundaryInputs inputs{free_stream_, grid_speed_normal_, face_grid_velocity_};
+  const GradientOptions gradients{config_.limiter, config_.venkatakrishnan_k};
+  const ResidualOptions options{config_.second_order, config_.entropy_fix, config_.low_mach_fix, current_dt_};
+  const HaloSplit& s = halo_split_;
+  // An empty list would mean "all" to the passes: skip it instead.
+  auto passes = [&](int after_halo) {
+    if (!s.boundary_faces[after_halo].empty())
+      compute_boundary_values(mesh_, geometry_, w_, inputs, boundary_w_, s.boundary_faces[after_halo]);
+    if (after_halo) motion_->interface_ghosts(w_, boundary_w_);
+    if (config_.second_order && !s.cells[after_halo].empty())
+      reconstruct_face_states(mesh_, stencil_, w_, boundary_w_, gradients, entry_state_, s.cells[after_halo]);
+    if (!s.faces[after_halo].empty())
+      compute_face_fluxes(mesh_, stencil_, geometry_, w_, entry_state_, inputs, options, face_flux_, face_wave_area_,
+                          s.faces[after_halo]);
+  };
+  part_->coupling->start_halo({w_.front().data(), w_.size() * static_cast<std::size_t>(variable_count)},
+                              variable_count);
+  passes(0);
+  part_->coupling->finish_halo();
+  passes(1);
   motion_->interface_fluxes(InterfaceFluxInputs{stencil_, w_, entry_state_, face_grid_velocity_, options}, face_flux_,
                             face_wave_area_);
 }

@@ -41,7 +41,8 @@ class MpiRankCoupling final : public RankCoupling {
   MpiRankCoupling(const MpiRankCoupling&) = delete;
   MpiRankCoupling& operator=(const MpiRankCoupling&) = delete;
 
-  void exchange_halo(std::span<double> values, int width) override;
+  void start_halo(std::span<double> values, int width) override;
+  void finish_halo() override;
   void sum_over_ranks(std::span<double> values) override;
   double min_over_ranks(double value) override;
   std::vector<double> all_gather(std::span<const double> mine) override;
@@ -50,6 +51,7 @@ class MpiRankCoupling final : public RankCoupling {
   MPI_Comm comm_;
   const MeshPart& part_;
   std::vector<std::pair<int, std::unique_ptr<HaloExchange>>> exchanges_;  // by width
+  HaloExchange* under_way_ = nullptr;
 };
 
 class DecomposedSolver {

@@ -55,8 +55,9 @@ struct GradientOptions {
 // stencil entry. The gradients themselves are not kept: the face loop needs only these
 // states, which are fewer bytes to stream than two gradients and two offsets per face.
 // cell_w is indexed by cell, boundary_w (ghost states) by boundary slot.
+// only (if not empty): these cells alone.
 void reconstruct_face_states(const Mesh& mesh, const CellStencil& stencil, std::span<const Primitive> cell_w,
                              std::span<const Primitive> boundary_w, const GradientOptions& options,
-                             std::span<Primitive> entry_state);
+                             std::span<Primitive> entry_state, std::span<const Index> only = {});
 
 }  // namespace cfd

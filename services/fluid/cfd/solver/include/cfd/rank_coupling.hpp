@@ -14,8 +14,15 @@ namespace cfd {
 class RankCoupling {
  public:
   virtual ~RankCoupling() = default;
-  // The halo cells' entries of `values` (width doubles per local cell) set to their owners'.
-  virtual void exchange_halo(std::span<double> values, int width) = 0;
+  // The halo cells' entries of `values` (width doubles per local cell) set to their owners':
+  // start_halo sends the owned entries and returns (they must not change until finish_halo),
+  // finish_halo waits and writes the halo entries; work that needs no halo goes between.
+  virtual void start_halo(std::span<double> values, int width) = 0;
+  virtual void finish_halo() = 0;
+  void exchange_halo(std::span<double> values, int width) {
+    start_halo(values, width);
+    finish_halo();
+  }
   // Every entry replaced by its sum over the ranks (the solver gives each entry nonzero on one
   // rank only, so the sum is that value, exactly).
   virtual void sum_over_ranks(std::span<double> values) = 0;

@@ -41,16 +41,20 @@ struct BoundaryInputs {
 };
 
 // Ghost states of the boundary faces from the (unreconstructed) cell values, for the gradients.
+// only (if not empty): these boundary faces alone (mesh face indices), e.g. the part of a
+// decomposed mesh's faces that does not wait for the halo; each face's result is the same.
 void compute_boundary_values(const Mesh& mesh, const FaceGeometry& geometry, std::span<const Primitive> cell_w,
-                             const BoundaryInputs& inputs, std::span<Primitive> boundary_w);
+                             const BoundaryInputs& inputs, std::span<Primitive> boundary_w,
+                             std::span<const Index> only = {});
 
 // Flux through every face (times its area, owner -> neighbour) and area * max wave speed,
 // for the local pseudo time step. entry_state: the reconstructed states of
-// reconstruct_face_states (gradients.hpp), used when options.second_order.
+// reconstruct_face_states (gradients.hpp), used when options.second_order. only (if not
+// empty): these faces alone.
 void compute_face_fluxes(const Mesh& mesh, const CellStencil& stencil, const FaceGeometry& geometry,
                          std::span<const Primitive> cell_w, std::span<const Primitive> entry_state,
                          const BoundaryInputs& inputs,
                          const ResidualOptions& options, std::span<Conserved> face_flux,
-                         std::span<double> face_wave_area);
+                         std::span<double> face_wave_area, std::span<const Index> only = {});
 
 }  // namespace cfd

@@ -18,10 +18,12 @@
 //
 // On one rank of a decomposed mesh (issue 11; SolverPart below, cfd/partition.hpp's MeshPart,
 // the MPI side in cfd/parallel): the solver holds its owned cells and two halo layers, all in
-// the global order. The one exchange point per evaluation is before pass 1 (the primitives of
-// both halo layers, so that the first layer's gradients and the faces between owned and halo
-// cells are computed locally, from the same inputs as on one rank: the same bits); pass 4 runs
-// over the owned cells only. Nothing else needs fresh halo values: the LU-SGS sweeps couple
+// the global order. The one exchange per evaluation is of the primitives of both halo layers,
+// so that the first layer's gradients and the faces between owned and halo cells are computed
+// locally, from the same inputs as on one rank: the same bits. It is started before pass 1;
+// passes 1-3 run first over what needs no halo (the owned cells' boundary faces, the owned
+// cells with no halo neighbour and no interface face, the faces between those), then, once it
+// has arrived, over the rest; pass 4 runs over the owned cells only. Nothing else needs fresh halo values: the LU-SGS sweeps couple
 // only cells of one block (block Jacobi between blocks, lusgs.hpp), and a rank owns whole
 // blocks. On a sliding mesh the overlap pieces read the interface cells' states and gradients
 // from tables gathered from their owners (SlidingMotion, cfd/mesh_motion.hpp). The parts are
@@ -208,6 +210,7 @@ class Solver {
   // held, so they get no gradient stencil. Empty without a part.
   std::vector<char> second_layer_cells() const;
   void evaluate_fluxes();
+  void evaluate_fluxes_overlapping_the_halo();  // decomposed: the same, the exchange in flight
   MovingGeometry moving_geometry();  // the arrays that motion_ keeps up to date
   // Stage `stage` (0 or 1) of one pseudo-time iteration; returns the RMS density residual
   // (of the unsteady residual at the stage's input state).
@@ -239,6 +242,14 @@ class Solver {
   Index global_cell_count_ = 0;
   std::vector<CellBlock> sum_blocks_;
   std::vector<std::array<Index, 2>> lusgs_blocks_;
+  // Decomposed: what an evaluation computes while the halo travels (boundary faces of owned
+  // cells; owned cells with no halo neighbour and no interface face, and the faces between
+  // them) and what waits for it (the rest), each list ascending.
+  struct HaloSplit {
+    std::vector<Index> boundary_faces[2], cells[2], faces[2];  // [0] before the halo, [1] after
+  };
+  HaloSplit halo_split_;
+  void split_for_the_halo();
   CellStencil stencil_;
   FaceGeometry geometry_;
   Primitive free_stream_;
