@@ -40,7 +40,10 @@ struct CellStencil {
   static Index boundary_slot_of(Index other) { return -1 - other; }
 };
 
-CellStencil build_cell_stencil(const Mesh& mesh);
+// without_gradient (empty, or one flag per cell): cells whose least-squares weights are left
+// zero, so that their reconstruction is first order: a rank's second halo layer, whose faces it
+// does not all hold (cfd/partition.hpp) and whose states it never updates.
+CellStencil build_cell_stencil(const Mesh& mesh, std::span<const char> without_gradient = {});
 
 struct GradientOptions {
   LimiterKind limiter = LimiterKind::van_albada_smooth;
@@ -52,8 +55,9 @@ struct GradientOptions {
 // stencil entry. The gradients themselves are not kept: the face loop needs only these
 // states, which are fewer bytes to stream than two gradients and two offsets per face.
 // cell_w is indexed by cell, boundary_w (ghost states) by boundary slot.
+// only (if not empty): these cells alone.
 void reconstruct_face_states(const Mesh& mesh, const CellStencil& stencil, std::span<const Primitive> cell_w,
                              std::span<const Primitive> boundary_w, const GradientOptions& options,
-                             std::span<Primitive> entry_state);
+                             std::span<Primitive> entry_state, std::span<const Index> only = {});
 
 }  // namespace cfd
