@@ -28,8 +28,9 @@ run trace "$here/bench/lockstep/lockstep_trace.sh"
 run mesh "$build/bench/cfd_mesh/cfd_mesh_bench"
 run solver "$build/bench/cfd/bench_solver"
 # The resolved fidelity on the coarse sd03 mesh (made once into meshes/, as flight.sh does):
-# wall time per physical step (and its interface update) at the flight's 1 inner iteration and
-# at 3, and the turning flight's estimated time (flight.sh's 1 s spin-up included).
+# wall time per physical step (and its interface update) at the flight's 1 inner iteration, at 3,
+# and at the fluid's converged defaults, and the turning flight's estimated time at each
+# (flight.sh's 1 s spin-up included).
 if [[ -z "$only" || "$only" == resolved ]]; then
   mesh="$here/meshes/sd03-coarse"
   ! stale_mesh_cache "$mesh" || rm -rf "$mesh"
@@ -37,4 +38,7 @@ if [[ -z "$only" || "$only" == resolved ]]; then
     --preset coarse --output "$mesh" >&2
   run resolved "$build/bench/resolved/bench_resolved" "$mesh" 20 1 1.0
   run resolved "$build/bench/resolved/bench_resolved" "$mesh" 10 3 1.0
+  # At the fluid's converged defaults (LU-SGS CFL 100, 20 iterations per fluid step, 3 degrees):
+  # what the turn would cost here at the settings of the rig's plant.
+  run resolved "$build/bench/resolved/bench_resolved" "$mesh" 2 20 100 - - 3 lusgs
 fi

@@ -79,11 +79,12 @@ int main(int argc, char** argv) {
   // Spin-up steps are not in the summary: these are all flight steps, every one at the cap
   // (residual drop 0), so the iterations per bus step are INNER_ITERATIONS times the sub-steps.
   const double iterations_per_step = flow.summary().mean_iterations();
-  std::printf("{\"bench\":\"resolved\",\"cells\":%zu,\"threads\":%d,\"inner_iterations_per_step\":%.1f,"
+  std::printf("{\"bench\":\"resolved\",\"pseudo_time\":\"%s\",\"cells\":%zu,\"threads\":%d,\"inner_iterations_per_step\":%.1f,"
               "\"max_rotor_angle_deg\":%.2f,\"sub_steps_per_step\":%d,"
               "\"wall_per_step_s\":%.4f,\"interface_update_per_step_s\":%.4f,\"us_per_cell_inner_iteration\":%.3f,\"setup_s\":%.2f,"
               "\"estimated_turn_flight_min\":%.1f}\n",
-              flow.cell_count(), omp_get_max_threads(), iterations_per_step, options.max_rotor_angle_deg,
+              options.implicit ? "lusgs" : "rk", flow.cell_count(), omp_get_max_threads(), iterations_per_step,
+              options.max_rotor_angle_deg,
               flow.last_step().sub_steps, per_step, interface_s / steps,
               1e6 * (per_step - interface_s / steps) / iterations_per_step / static_cast<double>(flow.cell_count()), setup_s,
               flight_minutes);
