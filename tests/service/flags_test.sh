@@ -133,20 +133,27 @@ case "$1" in
   stop_signal_before_the_flight_began_ends_each_service_with_128_plus_the_signal)
     # A service waiting for roles that never come (alone on an in-process bus) ends on SIGINT
     # or SIGTERM by itself once the stop grace (two step timeouts and 5 s) has passed, with
-    # 128 + the signal and a message, instead of waiting out its match timeout.
+    # 128 + the signal and a message, instead of waiting out its match timeout. The eight cases
+    # run side by side (each waits out its grace of 6 s; one after another they took over 100 s
+    # on a loaded machine, near the test's timeout).
+    declare -A service
     for role in dynamics autopilot fluid monitor; do
       for signal in INT TERM; do
-        out=(); [[ $role == monitor ]] && out=(--out "$work/out_monitor")
+        out=(); [[ $role == monitor ]] && out=(--out "$work/out_monitor_$signal")
         [[ $role == autopilot ]] && out=(--rotor-plant "$plant")
-        "$build/${binary[$role]}" --dds inproc --match-timeout 600 --step-timeout 0.5 "${out[@]}" > "$work/said" 2>&1 &
-        service=$!
-        sleep 0.5
-        kill -"$signal" "$service"
-        rc=0; wait "$service" || rc=$?
-        expected=$((128 + $(kill -l "$signal")))
-        ((rc == expected)) || fail "$role ended with $rc after SIG$signal, not $expected: $(cat "$work/said")"
-        grep -q "stopped by SIG$signal: the flight did not end within" "$work/said" || fail "$role said: $(cat "$work/said")"
+        "$build/${binary[$role]}" --dds inproc --match-timeout 600 --step-timeout 0.5 "${out[@]}" \
+          > "$work/said_${role}_$signal" 2>&1 &
+        service[$role.$signal]=$!
       done
+    done
+    sleep 0.5
+    for case in "${!service[@]}"; do kill -"${case#*.}" "${service[$case]}"; done
+    for case in "${!service[@]}"; do
+      role=${case%.*} signal=${case#*.} said="$work/said_${case%.*}_${case#*.}"
+      rc=0; wait "${service[$case]}" || rc=$?
+      expected=$((128 + $(kill -l "$signal")))
+      ((rc == expected)) || fail "$role ended with $rc after SIG$signal, not $expected: $(cat "$said")"
+      grep -q "stopped by SIG$signal: the flight did not end within" "$said" || fail "$role said: $(cat "$said")"
     done
     ;;
   *) fail "unknown case $1" ;;
