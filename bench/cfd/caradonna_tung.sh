@@ -6,8 +6,9 @@
 # the experiment's blade pressures integrate) and with the hub column (its flat end caps carry
 # the pressure jump across the disc). A study, not CI: it takes tens of minutes on 2 cores.
 #   bench/cfd/caradonna_tung.sh [--build DIR] [--out DIR] [--preset P] [fluid_rig options...]
-# Default rig options: --ramp 0.1 --revolutions 7 (few revolutions: the limit's fit needs seven
-# means before it judges: a short run gives a first fit, NOT settled).
+# Default rig options: --ramp 0.1 --max-revolutions 40 --max-time 2, at the rig's converged
+# defaults (LU-SGS CFL 100, 20 iterations, 3 degrees): run until settled (11 revolutions, about
+# 70 minutes at one thread on the shared 2-core machine, 2026-12-21).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="$here/build" out="" preset=coarse
@@ -20,7 +21,7 @@ while [[ $# -gt 0 ]]; do
   esac
 done
 rig_args=("$@")
-[[ ${#rig_args[@]} -gt 0 ]] || rig_args=(--ramp 0.1 --revolutions 7)
+[[ ${#rig_args[@]} -gt 0 ]] || rig_args=(--ramp 0.1 --max-revolutions 40 --max-time 2)
 out="${out:-$(mktemp -d)}"
 mkdir -p "$out"
 vehicle="$here/vehicles/caradonna_tung.json"
