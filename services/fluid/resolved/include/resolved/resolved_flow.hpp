@@ -44,8 +44,9 @@ struct ResolvedOptions {
   double spin_up_s = 0.1;            // [s] hold and spin-up before release (0: none)
   double spin_up_settle_s = 0.0;     // [s] > 0: the hold goes on, at most this much longer, until
                                      //   the lift's limit is known (resolved/settling.hpp); 0: release as planned
-  // The inner iterations' defaults are the converged settings of the rig's studies (README,
-  // "Resolved CFD"): LU-SGS at CFL 100, at most 20 iterations per fluid step, two orders.
+  // The inner iterations' defaults are the settings of the rig's settled studies (README, "Blades
+  // without slivers"): LU-SGS at CFL 100, at most 20 iterations per fluid step towards two
+  // orders. The rotor's fluid steps still end at the cap there (a drop of about 0.13).
   int inner_iterations = 20;         // [-] pseudo-time iterations per physical step (at most)
   double cfl = 100.0;                // [-] pseudo-time CFL number (the 2-stage march diverged at 5)
   double residual_drop = 1e-2;       // [-] inner iterations stop when the residual fell by this
