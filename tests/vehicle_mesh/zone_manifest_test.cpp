@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 namespace {
 
@@ -22,6 +23,17 @@ const std::string sd03 = std::string(FLIGHT_SOURCE_DIR) + "/vehicles/sd03.json";
 
 std::string temporary(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("zone_manifest_test_" + std::to_string(::getpid()) + "_" + name)).string();
+}
+
+// The coarse sd03 manifest written to a temporary file and its text changed by edit; the path.
+std::string edited_sd03_manifest(const std::string& name, const std::function<void(std::string&)>& edit) {
+  const std::string path = temporary(name);
+  write_zone_manifest(path, make_zone_manifest(flight::load_vehicle(sd03), sd03, mesh_preset("coarse")));
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  edit(text);
+  std::ofstream(path) << text;
+  return path;
 }
 
 TEST(ZoneManifest, PatchNamesComeFromTheirRoleAndRotorAndTheLoadsFollowTheRole) {
@@ -89,13 +101,9 @@ TEST(ZoneManifest, RefusesAMissingFileAndAnUnknownRoleNamingFileAndKey) {
   } catch (const flight::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("flight_mesh"), std::string::npos) << e.what();
   }
-  const flight::Vehicle vehicle = flight::load_vehicle(sd03);
-  const std::string path = temporary("bad_role.json");
-  write_zone_manifest(path, make_zone_manifest(vehicle, sd03, mesh_preset("coarse")));
-  std::ifstream in(path);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  text.replace(text.find("\"role\": \"hub\""), 13, "\"role\": \"nacelle\"");
-  std::ofstream(path) << text;
+  const std::string path = edited_sd03_manifest("bad_role.json", [](std::string& text) {
+    text.replace(text.find("\"role\": \"hub\""), 13, "\"role\": \"nacelle\"");
+  });
   try {
     read_zone_manifest(path);
     FAIL() << "an unknown role was accepted";
@@ -110,16 +118,13 @@ TEST(ZoneManifest, RefusesAMissingFileAndAnUnknownRoleNamingFileAndKey) {
 // Meshes of the polygon blades (manifests before 2026-12-21, without "blade_sections") are
 // refused with what to do, so that nobody flies their sliver cells unknowingly.
 TEST(ZoneManifest, RefusesTheManifestOfAnOlderBladeGeometrySayingToMeshAgain) {
-  const flight::Vehicle vehicle = flight::load_vehicle(sd03);
-  const std::string path = temporary("old_blades.json");
-  write_zone_manifest(path, make_zone_manifest(vehicle, sd03, mesh_preset("coarse")));
-  EXPECT_NO_THROW(read_zone_manifest(path));
-  std::ifstream in(path);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NO_THROW(read_zone_manifest(edited_sd03_manifest("new_blades.json", [](std::string&) {})));
+  std::filesystem::remove(temporary("new_blades.json"));
   const std::string key = "\"blade_sections\": \"splines\",";
-  ASSERT_NE(text.find(key), std::string::npos) << text;
-  text.erase(text.find(key), key.size());
-  std::ofstream(path) << text;
+  const std::string path = edited_sd03_manifest("old_blades.json", [&key](std::string& text) {
+    ASSERT_NE(text.find(key), std::string::npos) << text;
+    text.erase(text.find(key), key.size());
+  });
   try {
     read_zone_manifest(path);
     FAIL() << "a manifest of the polygon blades was accepted";
