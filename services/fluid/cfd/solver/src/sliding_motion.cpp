@@ -10,12 +10,44 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numeric>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 namespace cfd {
+
+namespace {
+
+// What index_interface fills: a mesh's interface faces (boundary faces, in face order) with
+// their slots, and the cells that own them (in the order first met) with theirs; -1: none.
+struct InterfaceIndex {
+  std::vector<Index>& faces;
+  std::vector<Index>& face_slot;  // per face from index_interface's first_slotted_face on
+  std::vector<Index>& cells;
+  std::vector<Index>& cell_slot;  // per cell
+};
+
+// The same indexing for the solver's mesh (every face slotted) and for the whole mesh's tables
+// (boundary faces only, first_slotted_face = interior_face_count, to spare a slot per interior face).
+void index_interface(const Mesh& mesh, Index first_slotted_face, const std::function<bool(Index)>& is_interface,
+                     InterfaceIndex out) {
+  out.cell_slot.assign(static_cast<std::size_t>(mesh.cell_count()), -1);
+  out.face_slot.assign(static_cast<std::size_t>(mesh.face_count() - first_slotted_face), -1);
+  for (Index f = mesh.interior_face_count; f < mesh.face_count(); ++f) {
+    if (!is_interface(f)) continue;
+    out.face_slot[f - first_slotted_face] = static_cast<Index>(out.faces.size());
+    out.faces.push_back(f);
+    const Index owner = mesh.face_owner[f];
+    if (out.cell_slot[owner] < 0) {
+      out.cell_slot[owner] = static_cast<Index>(out.cells.size());
+      out.cells.push_back(owner);
+    }
+  }
+}
+
+}  // namespace
 
 SlidingMotion::SlidingMotion(SlidingMesh& sliding, const CellStencil& stencil, Mesh* part_mesh,
                              const SolverPart* part)
@@ -31,7 +63,6 @@ SlidingMotion::SlidingMotion(SlidingMesh& sliding, const CellStencil& stencil, M
                                   "indices and the part of every global cell (SolverPart)");
   }
   const Index cells = mesh_.cell_count();
-  const Index faces = mesh_.face_count();
   // The stencil vectors of rotating cells as they would be at zero angles, to rotate from.
   unrotated_to_face_ = stencil.to_face;
   unrotated_weight_ = stencil.least_squares_weight;
@@ -46,32 +77,12 @@ SlidingMotion::SlidingMotion(SlidingMesh& sliding, const CellStencil& stencil, M
   }
   // This mesh's interface faces and the cells that own them (all of whose faces it holds: a
   // part holds the interface faces of its owned and first-layer cells only).
-  interface_cell_slot_.assign(cells, -1);
-  interface_slot_of_face_.assign(faces, -1);
-  for (Index f = mesh_.interior_face_count; f < faces; ++f) {
-    if (!sliding_.is_interface_face(global_face(f))) continue;
-    interface_slot_of_face_[f] = static_cast<Index>(interface_faces_.size());
-    interface_faces_.push_back(f);
-    const Index owner = mesh_.face_owner[f];
-    if (interface_cell_slot_[owner] < 0) {
-      interface_cell_slot_[owner] = static_cast<Index>(interface_cells_.size());
-      interface_cells_.push_back(owner);
-    }
-  }
+  index_interface(mesh_, 0, [&](Index f) { return sliding_.is_interface_face(global_face(f)); },
+                  {interface_faces_, interface_slot_of_face_, interface_cells_, interface_cell_slot_});
   interface_gradient_.resize(interface_cells_.size());
   // The whole mesh's interface cells and faces: the tables' slots.
-  table_slot_of_cell_.assign(static_cast<std::size_t>(global_.cell_count()), -1);
-  table_face_slot_.assign(static_cast<std::size_t>(global_.face_count() - global_.interior_face_count), -1);
-  for (Index f = global_.interior_face_count; f < global_.face_count(); ++f) {
-    if (!sliding_.is_interface_face(f)) continue;
-    table_face_slot_[f - global_.interior_face_count] = static_cast<Index>(table_face_.size());
-    table_face_.push_back(f);
-    const Index owner = global_.face_owner[f];
-    if (table_slot_of_cell_[owner] < 0) {
-      table_slot_of_cell_[owner] = static_cast<Index>(table_cell_.size());
-      table_cell_.push_back(owner);
-    }
-  }
+  index_interface(global_, global_.interior_face_count, [&](Index f) { return sliding_.is_interface_face(f); },
+                  {table_face_, table_face_slot_, table_cell_, table_slot_of_cell_});
   table_w_.resize(table_cell_.size());
   table_gradient_.resize(table_cell_.size());
   table_face_velocity_.resize(table_face_.size());
