@@ -14,6 +14,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -28,16 +29,20 @@ int main(int argc, char** argv) {
   app.add_option("--iterations", iterations, "pseudo-time iterations at most")->check(CLI::PositiveNumber);
   app.add_option("--drop", drop, "stop when the density residual fell by this factor")->check(CLI::Range(0.0, 1.0));
   app.add_option("--cfl", cfl, "pseudo-time CFL number")->check(CLI::PositiveNumber);
-  std::string limiter = "default", fixes = "both", pseudo_time = "rk", wall_ghost = "mirror";
-  app.add_option("--limiter", limiter, "limiter (default: the SolverConfig's)")
-      ->check([](const std::string& name) {
-        cfd::LimiterKind kind;
-        return name == "default" || cfd::limiter_from_name(name, kind) ? std::string() : "unknown limiter \"" + name + "\"";
-      });
+  std::string fixes = "both", pseudo_time = "rk";
+  cfd::SolverConfig base;  // the limiter and the wall ghosts, as the options set them
+  const std::map<std::string, cfd::LimiterKind> limiters(std::begin(cfd::limiter_names), std::end(cfd::limiter_names));
+  app.add_option("--limiter", base.limiter, "slope limiter: none, barth_jespersen, van_albada_smooth, venkatakrishnan, michalak_ollivier_gooch or "
+                 "michalak_ollivier_gooch_switched (cfd/limiter.hpp limiter_names)")
+      ->transform(CLI::CheckedTransformer(limiters).description(""))->type_name("NAME")
+      ->default_str(std::string(cfd::limiter_name(base.limiter)));
   app.add_option("--pseudo-time", pseudo_time, "pseudo-time march: rk (two-stage) or lusgs (cfd/lusgs.hpp)")
       ->check(CLI::IsMember({"rk", "lusgs"}));
-  app.add_option("--wall-ghost", wall_ghost, "slip-wall ghosts of the gradients (cfd/residual.hpp)")
-      ->check(CLI::IsMember({"mirror", "tangential"}));
+  const std::map<std::string, cfd::WallGradientGhost> ghosts(std::begin(cfd::wall_gradient_ghost_names),
+                                                             std::end(cfd::wall_gradient_ghost_names));
+  app.add_option("--wall-ghost", base.wall_gradient_ghost, "slip-wall ghosts of the gradients: mirror or tangential (cfd/residual.hpp)")
+      ->transform(CLI::CheckedTransformer(ghosts).description(""))->type_name("NAME")
+      ->default_str(std::string(cfd::wall_gradient_ghost_name(base.wall_gradient_ghost)));
   app.add_option("--fix", fixes, "runs with the low-Mach fix on, off or both")->check(CLI::IsMember({"on", "off", "both"}));
   bool first_order = false;
   app.add_flag("--first-order", first_order, "first-order fluxes (cell values on the faces)");
@@ -52,11 +57,9 @@ int main(int argc, char** argv) {
     const cfd::Mesh mesh = cfd::test::sphere_mesh(h0);
     for (const double mach : machs)
       for (const bool fix : fix_settings) {
-        cfd::SolverConfig config;
-        if (limiter != "default") cfd::limiter_from_name(limiter, config.limiter);
+        cfd::SolverConfig config = base;
         config.cfl = cfl;
         if (pseudo_time == "lusgs") config.pseudo_time_solver = cfd::PseudoTimeSolver::lusgs;
-        if (wall_ghost == "tangential") config.wall_gradient_ghost = cfd::WallGradientGhost::tangential;
         config.low_mach_fix = fix;
         config.second_order = !first_order;
         const auto start = std::chrono::steady_clock::now();

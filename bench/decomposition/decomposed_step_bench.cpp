@@ -48,6 +48,7 @@ int run(int argc, char** argv, int rank, int ranks) {
   int steps = 4, iterations = 3;
   double rotor_speed_rad_s = 300.0, cfl = 1.0;
   bool implicit = false;
+  cfd::PartitionWeights weights;
   app.add_option("--mesh-dir", mesh_dir, "flight_mesh --output folder")->required()->check(CLI::ExistingDirectory);
   app.add_option("--vehicle", vehicle_file, "vehicle file")->check(CLI::ExistingFile)->capture_default_str();
   app.add_option("--steps", steps, "timed physical steps (after one untimed)")->check(CLI::PositiveNumber)->capture_default_str();
@@ -55,6 +56,9 @@ int run(int argc, char** argv, int rank, int ranks) {
   app.add_option("--rotor-speed", rotor_speed_rad_s, "[rad/s] every rotor")->capture_default_str();
   app.add_option("--cfl", cfl, "pseudo-time CFL number")->capture_default_str();
   app.add_flag("--implicit", implicit, "LU-SGS instead of the explicit two-stage march");
+  app.add_option("--interface-weight", weights.interface_cell,
+                 "partition weight added for a cell on a sliding interface (cfd/partition.hpp)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   const auto setup_start = std::chrono::steady_clock::now();
@@ -69,7 +73,7 @@ int run(int argc, char** argv, int rank, int ranks) {
   config.min_inner_iterations = config.max_inner_iterations = iterations;
   config.inner_residual_drop = 0.0;  // always the full count
   if (implicit) config.pseudo_time_solver = cfd::PseudoTimeSolver::lusgs;
-  cfd::DecomposedSolver decomposed(MPI_COMM_WORLD, sliding, config);
+  cfd::DecomposedSolver decomposed(MPI_COMM_WORLD, sliding, config, weights);
   const std::vector<double> zone_speed(sliding.rotating_zones().size(), rotor_speed_rad_s * scales.time_s());
   decomposed.solver().set_zone_angular_speeds(zone_speed);
   const double dt = scenario.time_step_s / scales.time_s();
@@ -95,9 +99,9 @@ int run(int argc, char** argv, int rank, int ranks) {
   if (rank == 0)
     std::printf("{\"bench\": \"decomposed_step\", \"mesh_dir\": \"%s\", \"cells\": %d, \"ranks\": %d, \"threads\": %d, "
                 "\"max_cells_per_rank\": %.0f, \"iterations\": %d, \"implicit\": %s, \"steps\": %d, \"step_s\": %.4f, "
-                "\"interface_update_s\": %.4f, \"last_residual\": %.6e, \"last_residual_bits\": \"%a\", \"setup_s\": %.1f, \"max_rank_memory_MB\": %.0f}\n",
+                "\"interface_update_s\": %.4f, \"last_residual\": %.6e, \"last_residual_bits\": \"%a\", \"setup_s\": %.1f, \"max_rank_memory_MB\": %.0f, \"interface_weight\": %d}\n",
                 mesh_dir.c_str(), sliding.mesh().cell_count(), ranks, omp_get_max_threads(), max_owned, iterations,
-                implicit ? "true" : "false", steps, total_s / steps, interface_s / steps, residual, residual, setup_s, memory_MB);
+                implicit ? "true" : "false", steps, total_s / steps, interface_s / steps, residual, residual, setup_s, memory_MB, weights.interface_cell);
   return 0;
 }
 

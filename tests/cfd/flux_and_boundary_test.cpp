@@ -4,12 +4,16 @@
 #include "cfd/limiter.hpp"
 #include "cfd/mesh.hpp"
 #include "cfd/physics.hpp"
+#include "cfd/residual.hpp"
 #include "cfd/roe.hpp"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iterator>
+#include <set>
+#include <string_view>
 
 namespace cfd {
 namespace {
@@ -235,6 +239,27 @@ TEST(Limiter, VenkatakrishnanThresholdSwitchesLimitingOffForSmallVariations) {
   EXPECT_NEAR(limiter_factor(LimiterKind::venkatakrishnan, 0.5, 1.0, 1e-12),
               limiter_factor(LimiterKind::van_albada_smooth, 0.5, 1.0, 0.0), 1e-9);
   EXPECT_DOUBLE_EQ(limiter_factor(LimiterKind::none, 0.0, 1.0, 0.0), 1.0);
+}
+
+TEST(Limiter, EveryKindHasOneNameBothWays) {
+  // Result files name the limiter and the wall ghosts that ran (fluid_rig --out); a kind without
+  // a name, or two kinds under one, would misname a run.
+  std::set<std::string_view> names;
+  for (int k = 0; k <= static_cast<int>(LimiterKind::michalak_ollivier_gooch_switched); ++k) {
+    const auto kind = static_cast<LimiterKind>(k);
+    const std::string_view name = limiter_name(kind);
+    EXPECT_NE(name, "unknown") << "kind " << k;
+    LimiterKind back = LimiterKind::none;
+    EXPECT_TRUE(limiter_from_name(name, back)) << name;
+    EXPECT_EQ(back, kind) << name;
+    names.insert(name);
+  }
+  EXPECT_EQ(names.size(), std::size(limiter_names));
+  LimiterKind untouched = LimiterKind::barth_jespersen;
+  EXPECT_FALSE(limiter_from_name("van_albada", untouched));
+  EXPECT_EQ(untouched, LimiterKind::barth_jespersen);
+  EXPECT_EQ(wall_gradient_ghost_name(WallGradientGhost::mirror), "mirror");
+  EXPECT_EQ(wall_gradient_ghost_name(WallGradientGhost::tangential), "tangential");
 }
 
 }  // namespace

@@ -7,6 +7,8 @@
 #include "rig.hpp"
 
 #include "resolved/ranks.hpp"
+#include "cfd/limiter.hpp"
+#include "cfd/residual.hpp"
 
 #include "flight/json_config.hpp"
 
@@ -17,6 +19,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <optional>
 
 namespace {
@@ -127,19 +130,19 @@ int main(int argc, char** argv) {
                  "most degrees the rotor turns per fluid step; the scenario's step is split into equal fluid steps "
                  "to keep it (0 = one fluid step per scenario step)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
-  std::string limiter;
-  app.add_option("--limiter", limiter,
-                 "slope limiter: none, barth_jespersen, van_albada_smooth, venkatakrishnan, michalak_ollivier_gooch, "
-                 "michalak_ollivier_gooch_switched (default: the solver's)")
-      ->check([](const std::string& name) {
-        cfd::LimiterKind kind;
-        return cfd::limiter_from_name(name, kind) ? std::string() : "unknown limiter \"" + name + "\"";
-      });
+  // Named values straight into the solver's options, so that --out names what ran.
+  const std::map<std::string, cfd::LimiterKind> limiters(std::begin(cfd::limiter_names), std::end(cfd::limiter_names));
+  app.add_option("--limiter", o.resolved.limiter, "slope limiter: none, barth_jespersen, van_albada_smooth, venkatakrishnan, michalak_ollivier_gooch or "
+                 "michalak_ollivier_gooch_switched (cfd/limiter.hpp limiter_names)")
+      ->transform(CLI::CheckedTransformer(limiters).description(""))->type_name("NAME")
+      ->default_str(std::string(cfd::limiter_name(o.resolved.limiter)));
   app.add_option("--venkatakrishnan-k", o.resolved.venkatakrishnan_k, "K of Venkatakrishnan's threshold (K h)^3")
       ->check(CLI::PositiveNumber)->capture_default_str();
-  std::string wall_ghost = "mirror";
-  app.add_option("--wall-ghost", wall_ghost, "slip-wall ghosts of the gradients: mirror or tangential (cfd/residual.hpp)")
-      ->check(CLI::IsMember({"mirror", "tangential"}))->capture_default_str();
+  const std::map<std::string, cfd::WallGradientGhost> ghosts(std::begin(cfd::wall_gradient_ghost_names),
+                                                             std::end(cfd::wall_gradient_ghost_names));
+  app.add_option("--wall-ghost", o.resolved.wall_gradient_ghost, "slip-wall ghosts of the gradients: mirror or tangential (cfd/residual.hpp)")
+      ->transform(CLI::CheckedTransformer(ghosts).description(""))->type_name("NAME")
+      ->default_str(std::string(cfd::wall_gradient_ghost_name(o.resolved.wall_gradient_ghost)));
   app.add_flag("--low-mach-fix", o.resolved.low_mach_fix, "Rieper's low-Mach correction of Roe's dissipation (cfd/roe.hpp)");
   app.add_flag("--extrapolate", o.resolved.extrapolate_initial_guess,
                "start each step's inner iterations from the previous two steps extrapolated");
@@ -153,8 +156,6 @@ int main(int argc, char** argv) {
   resolved::add_rank_flags(app, rank_options);
   CLI11_PARSE(app, argc, argv);
   resolved::choose_pseudo_time_solver(o.resolved, pseudo_time, app.count("--cfl") > 0);
-  if (!limiter.empty()) cfd::limiter_from_name(limiter, o.resolved.limiter);
-  if (wall_ghost == "tangential") o.resolved.wall_gradient_ghost = cfd::WallGradientGhost::tangential;
   if (!free_stream.empty()) o.free_stream_m_s = {free_stream[0], free_stream[1], free_stream[2]};
 
   std::optional<resolved::MpiSession> mpi;
@@ -174,7 +175,8 @@ int main(int argc, char** argv) {
                             {"max_rotor_angle_deg", o.resolved.max_rotor_angle_deg},
                             {"inner_iterations_cap", o.resolved.inner_iterations}, {"residual_drop", o.resolved.residual_drop},
                             {"implicit", o.resolved.implicit}, {"cfl", o.resolved.cfl},
-                            {"limiter", limiter.empty() ? "default" : limiter}, {"wall_ghost", wall_ghost},
+                            {"limiter", cfd::limiter_name(o.resolved.limiter)},
+                            {"wall_ghost", cfd::wall_gradient_ghost_name(o.resolved.wall_gradient_ghost)},
                             {"low_mach_fix", o.resolved.low_mach_fix},
                             {"extrapolate_initial_guess", o.resolved.extrapolate_initial_guess}, {"runs", runs},
                             {"K_T_N_s_per_rad", r.thrust_per_speed_N_per_rad_s},

@@ -132,23 +132,31 @@ inline double limiter_factor(LimiterKind kind, double allowed, double increment,
   return 1.0;
 }
 
-// The limiter's name on command lines and in study scripts (the enumerator's name: "none",
-// "barth_jespersen", ..., "michalak_ollivier_gooch_switched"); false for another name.
+// The limiters' names on command lines, in study scripts and in result files (the
+// enumerators' names).
+inline constexpr std::pair<std::string_view, LimiterKind> limiter_names[] = {
+    {"none", LimiterKind::none},
+    {"barth_jespersen", LimiterKind::barth_jespersen},
+    {"van_albada_smooth", LimiterKind::van_albada_smooth},
+    {"venkatakrishnan", LimiterKind::venkatakrishnan},
+    {"michalak_ollivier_gooch", LimiterKind::michalak_ollivier_gooch},
+    {"michalak_ollivier_gooch_switched", LimiterKind::michalak_ollivier_gooch_switched},
+};
+
+// The kind of the limiter called `name`; false for another name.
 inline bool limiter_from_name(std::string_view name, LimiterKind& kind) {
-  constexpr std::pair<std::string_view, LimiterKind> names[] = {
-      {"none", LimiterKind::none},
-      {"barth_jespersen", LimiterKind::barth_jespersen},
-      {"van_albada_smooth", LimiterKind::van_albada_smooth},
-      {"venkatakrishnan", LimiterKind::venkatakrishnan},
-      {"michalak_ollivier_gooch", LimiterKind::michalak_ollivier_gooch},
-      {"michalak_ollivier_gooch_switched", LimiterKind::michalak_ollivier_gooch_switched},
-  };
-  for (const auto& [n, k] : names)
+  for (const auto& [n, k] : limiter_names)
     if (n == name) {
       kind = k;
       return true;
     }
   return false;
+}
+
+inline std::string_view limiter_name(LimiterKind kind) {
+  for (const auto& [n, k] : limiter_names)
+    if (k == kind) return n;
+  return "unknown";
 }
 
 }  // namespace cfd

@@ -10,6 +10,8 @@
 #include "cfd/physics.hpp"
 
 #include <span>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace cfd {
@@ -49,6 +51,16 @@ enum class WallGradientGhost {
   // was stable too but raised the sphere's stagnation Cp from 1.09 to 1.29; these: 1.12.)
   tangential,
 };
+
+// The ghosts' names on command lines and in result files.
+inline constexpr std::pair<std::string_view, WallGradientGhost> wall_gradient_ghost_names[] = {
+    {"mirror", WallGradientGhost::mirror}, {"tangential", WallGradientGhost::tangential}};
+
+inline std::string_view wall_gradient_ghost_name(WallGradientGhost ghost) {
+  for (const auto& [n, g] : wall_gradient_ghost_names)
+    if (g == ghost) return n;
+  return "unknown";
+}
 
 // The inputs of a residual evaluation that are not the state.
 struct BoundaryInputs {
