@@ -31,8 +31,9 @@ TEST(EulerSolver, SubsonicSphereFrontHalfPressureMatchesPotentialFlow) {
   SolverConfig config;
   config.time_mode = TimeMode::steady;
   config.cfl = 2.5;
-  // Roe's own dissipation: with the low-Mach fix the explicit two-stage steady march diverges
-  // here (at CFL 2.5 and at 1: roe.hpp); the fix is tested at M 0.05 below.
+  // Roe's own dissipation, the scheme against potential flow; the low-Mach fix is tested below
+  // (with it, this explicit march at CFL 2.5 reaches a residual drop of 3.2e-3 in these 1200
+  // iterations, and diverges at M 0.05).
   config.low_mach_fix = false;
   Solver solver(mesh, config);
   const Primitive stream = free_stream(mach, Vec3(1.0, 0.0, 0.0));
@@ -106,6 +107,31 @@ TEST(EulerSolver, LowMachSphereKeepsTheIncompressibleStagnationPressureOnlyWithT
   EXPECT_LT(fixed.front_cp_rms_error, roe.front_cp_rms_error);
   EXPECT_LT(std::abs(fixed.drag_coefficient), 0.3);
   EXPECT_LT(fixed.side_force_coefficient, 0.1);
+}
+
+TEST(EulerSolver, LowMachFixConvergesTheSteadySphereWithLuSgs) {
+  // The fix with the implicit pseudo-time solver on the small sphere (10,174 cells), LU-SGS at
+  // CFL 100, 1500 iterations, M 0.3 and 0.05. Before slip walls kept the free stream's Mach
+  // number as their least z (roe.hpp) the M 0.3 run diverged and the M 0.05 one stalled at a
+  // residual drop of 1.8e-2 with a side force of 0.37 (2026-12-22); measured since: drops
+  // 1.4e-4 and 1.1e-4, Cp max 1.025 and 1.005, front-half Cp rms 0.163 and 0.177 (Roe's own:
+  // 0.158 and 0.196, Cp max 1.091 and 1.101). Bounds: three orders of residual, the stagnation
+  // Cp within 0.03 of the isentropic value, a side force under 0.05.
+  const Mesh mesh = test::sphere_mesh(0.1);
+  SolverConfig config;
+  config.pseudo_time_solver = PseudoTimeSolver::lusgs;
+  config.cfl = 100.0;
+  config.low_mach_fix = true;
+  for (const double mach : {0.3, 0.05}) {
+    const double stagnation = (std::pow(1.0 + 0.2 * mach * mach, 3.5) - 1.0) / (0.7 * mach * mach);
+    const test::SphereResult r = test::run_sphere(mesh, mach, config, 1500, 1e-8);
+    std::printf("M %.2f, LU-SGS with the fix: Cp rms %.3f, C_D %+.3f, side %.3f, Cp max %.3f, residual drop %.1e\n", mach,
+                r.front_cp_rms_error, r.drag_coefficient, r.side_force_coefficient, r.highest_cp, r.residual_drop);
+    EXPECT_LT(r.residual_drop, 1e-3) << "M " << mach;
+    EXPECT_NEAR(r.highest_cp, stagnation, 0.03) << "M " << mach;
+    EXPECT_LT(r.side_force_coefficient, 0.05) << "M " << mach;
+    EXPECT_LT(r.front_cp_rms_error, 0.19) << "M " << mach;
+  }
 }
 
 }  // namespace

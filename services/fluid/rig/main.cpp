@@ -143,7 +143,9 @@ int main(int argc, char** argv) {
   app.add_option("--wall-ghost", o.resolved.wall_gradient_ghost, "slip-wall ghosts of the gradients: mirror or tangential (cfd/residual.hpp)")
       ->transform(CLI::CheckedTransformer(ghosts).description(""))->type_name("NAME")
       ->default_str(std::string(cfd::wall_gradient_ghost_name(o.resolved.wall_gradient_ghost)));
-  app.add_flag("--low-mach-fix", o.resolved.low_mach_fix, "Rieper's low-Mach correction of Roe's dissipation (cfd/roe.hpp)");
+  app.add_flag("--low-mach-fix,!--no-low-mach-fix", o.resolved.low_mach_fix,
+               "Rieper's low-Mach correction of Roe's dissipation (cfd/roe.hpp), on or off")
+      ->capture_default_str();
   app.add_flag("--extrapolate", o.resolved.extrapolate_initial_guess,
                "start each step's inner iterations from the previous two steps extrapolated");
   app.add_option("--start-flow", o.start_flow_path,

@@ -100,7 +100,15 @@ void compute_face_fluxes(const Mesh& mesh, const CellStencil& stencil, const Fac
       right = ghost_state(geometry.boundary_kind[f - interior_faces], left, n, grid_speed, inputs.free_stream);
     }
     const Vec3 grid_velocity = moving_tangentially ? inputs.grid_velocity[f] : Vec3::Zero();
-    const RoeOptions roe{options.entropy_fix, options.low_mach_fix, geometry.cell_size[f] * inverse_dt};
+    double cutoff_speed = geometry.cell_size[f] * inverse_dt;
+    if (options.low_mach_fix && f >= interior_faces &&
+        geometry.boundary_kind[f - interior_faces] == BoundaryKind::slip_wall) {
+      // A wall keeps the free stream's Mach number relative to it as its least z (roe.hpp).
+      const Vec3 wall_velocity = grid_velocity - grid_velocity.dot(n) * n + grid_speed * n;
+      const Vec3 free_stream_velocity(inputs.free_stream[1], inputs.free_stream[2], inputs.free_stream[3]);
+      cutoff_speed = std::max(cutoff_speed, (free_stream_velocity - wall_velocity).norm());
+    }
+    const RoeOptions roe{options.entropy_fix, options.low_mach_fix, cutoff_speed};
     const RiemannFlux result = roe_flux(left, right, n, geometry.area[f], grid_speed, roe, grid_velocity);
     face_flux[f] = result.flux;
     face_wave_area[f] = result.max_wave_speed * geometry.area[f];

@@ -48,14 +48,21 @@
 //     SLAU2 (Kitamura and Shima, J. Comput. Phys. 245, 2013) replaces the solver and its
 //     validated wall and boundary behaviour.
 // It does not cure the stiffness of the explicit pseudo-time march at low Mach (the time
-// step is still acoustic): that is the implicit solver's (issue 10 item 3). And with less
-// acoustic dissipation the explicit two-stage march is less stable, as Birken and Meister
-// (BIT Numer. Math. 45, 2005) show for preconditioned dissipation with explicit time steps:
-// steady spheres with the fix diverged at CFL 2.5, and at CFL 1 on every mesh at M 0.3 and on
-// the 16k-43k-cell meshes at M 0.05 (the 10k-cell one at M 0.05 ran). Steady runs with the fix
-// need the implicit pseudo-time solver; until then run them with low_mach_fix = false. (The
-// first LU-SGS, cfd/lusgs.hpp, diverged with the fix on the 10k-cell sphere at M 0.3, CFL 100,
-// too: its Rusanov operator does not know the smaller acoustic dissipation.)
+// step is still acoustic): that is the implicit solver's (issue 10 item 3).
+//
+// Slip walls: z >= M of the free stream relative to the wall. At a wall the mirrored state's
+// acoustic term, p + rho c u_n,rel, is the wall's piston response, what holds the wall's normal
+// velocity at zero. With z = M~ of the wall's own tangential flow it vanished at stagnation
+// points, and steady spheres with the fix diverged with both pseudo-time marches (the two-stage
+// one at CFL 1 at M 0.3 and on the 16k-43k-cell meshes at M 0.05, LU-SGS at CFL 100 at M 0.3;
+// at M 0.05 LU-SGS stalled at a residual drop of 2e-2 with a side force of 0.37, 2026-12-22).
+// With the free stream's Mach number as the wall's least z (the problem's reference speed, as
+// low-Mach preconditioners take a reference Mach number as their cut-off; the free stream
+// relative to the wall, so a moving domain sees its airspeed and a blade its own speed) both
+// converge and the stagnation pressure stays the incompressible one (Cp max 1.005 at M 0.05 on
+// the 10k-cell sphere, Roe 1.10); interior faces keep Rieper's z = M~ unchanged. A wall where the
+// free stream is at rest relative to it and the physical step is long (a steady hover without
+// wind) has no such floor: there the instability may come back.
 //
 // Time-accurate runs: z >= (h / dt) / c~, h the face's cell size and dt the physical step, the
 // unsteady cut-off of low-Mach preconditioning (Venkateswaran and Merkle's unsteady Mach number
@@ -95,9 +102,10 @@ inline constexpr double default_entropy_fix = 0.1;
 struct RoeOptions {
   double entropy_fix = default_entropy_fix;  // Harten's delta as a fraction of c~
   bool low_mach_fix = true;                  // Rieper's z = min(1, M~) on the acoustic Delta u_n
-  // h / dt [c]: the face's cell size over the physical time step, the speed at which the time
-  // step crosses a cell; 0 in steady runs. z is at least this over c~ (see above).
-  double time_step_speed = 0.0;
+  // [c] z is at least this over c~ (see above): h / dt, the face's cell size over the physical
+  // time step (0 in steady runs), and at a slip wall at least the free stream's speed
+  // relative to the wall (compute_face_fluxes).
+  double cutoff_speed = 0.0;
 };
 
 inline double harten_entropy_fix(double lambda_abs, double delta) {
@@ -148,7 +156,7 @@ inline double harten_entropy_fix(double lambda_abs, double delta) {
     const double ry = v - grid_velocity.y() - (un - g_n) * ny;
     const double rz = w - grid_velocity.z() - (un - g_n) * nz;
     const double relative_q2 = relative_un * relative_un + rx * rx + ry * ry + rz * rz;
-    z = std::min(1.0, std::max(std::sqrt(relative_q2), options.time_step_speed) / c);
+    z = std::min(1.0, std::max(std::sqrt(relative_q2), options.cutoff_speed) / c);
   }
 
   // Wave strengths times |lambda|.

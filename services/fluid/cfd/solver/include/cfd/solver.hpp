@@ -79,10 +79,10 @@ struct SolverConfig {
   // is taken in cell order, then the block sums in block order. A decomposed run's parts are
   // whole blocks (decomposition_block_size), which is what keeps its sums those of one rank.
   Index cell_block_size = 2048;
-  // Rieper's LMRoe (roe.hpp). Off by default until it is stable: steady spheres diverged with it
-  // under the explicit march (CFL 1 and 2.5) and under LU-SGS (CFL 100), and no resolved
-  // flight has been flown with it yet (README, "Resolved CFD").
-  bool low_mach_fix = false;
+  // Rieper's LMRoe (roe.hpp), with the free stream's Mach number as a slip wall's least z and
+  // the physical step's h / dt as every face's: steady spheres converge with it under LU-SGS
+  // (CFL 100) at M 0.05 and 0.3 (README, "Resolved CFD").
+  bool low_mach_fix = true;
 };
 
 // What a physical step (or a steady run) did.
