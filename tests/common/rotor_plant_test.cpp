@@ -34,15 +34,15 @@ TEST(RotorPlant, HoverSpeedLiesOnTheMeasuredSlopeThroughTheRunsMeanPoint) {
 }
 
 TEST(RotorPlant, TheShippedCoarseRigGivesTheSd03HoverSpeed) {
-  // vehicles/sd03_propeller_rig_coarse.json (settled LU-SGS runs, 2026-12-21): 381.34 N at
-  // 190 rad/s, 568.05 N at 230 rad/s, K_T 4.668 N s/rad; 400 kg at 9.80665 m/s^2 on eight rotors
-  // is 490.33 N each.
+  // vehicles/sd03_propeller_rig_coarse.json (settled LU-SGS runs with the low-Mach fix,
+  // 2026-12-22): 376.18 N at 190 rad/s, 562.74 N at 230 rad/s, K_T 4.664 N s/rad; 400 kg at
+  // 9.80665 m/s^2 on eight rotors is 490.33 N each.
   const flight::RotorPlant plant =
       flight::load_rotor_plant(std::string(FLIGHT_SOURCE_DIR) + "/vehicles/sd03_propeller_rig_coarse.json",
                                400.0 * 9.80665, 8, 1.225);
-  const double expected = 210.0 + (400.0 * 9.80665 / 8.0 - 0.5 * (381.3350941 + 568.0468742)) / 4.6677945;
+  const double expected = 210.0 + (400.0 * 9.80665 / 8.0 - 0.5 * (376.1830067 + 562.7416171)) / 4.6639653;
   EXPECT_NEAR(plant.hover_speed_rad_s, expected, 1e-5);
-  EXPECT_NEAR(plant.hover_speed_rad_s, 213.35, 0.05);
+  EXPECT_NEAR(plant.hover_speed_rad_s, 214.47, 0.05);
 }
 
 TEST(RotorPlant, RefusesMissingCoefficientsAndAHoverFarOutsideTheRunsNamingFileAndKey) {

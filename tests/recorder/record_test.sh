@@ -62,11 +62,11 @@ print("resolved: lift %.0f N, thrust per rotor %.0f..%.0f N, yaw %.1f N m, resid
 PY
     ls "$work/r/snapshots" | grep -q "flow_wall_000001.vtu" || fail "no wall snapshot"
     # The rig's plant (the default for resolved): the autopilot designs on it and the fluid
-    # spins up to its hover speed, 213.4 rad/s for sd03's 3,923 N on eight rotors (the line of
-    # slope K_T = 4.668 N s/rad through the rig's mean point, 474.7 N at 210 rad/s).
-    grep -q "autopilot: plant from .*sd03_propeller_rig_coarse.json: K_T 4.668 N s/rad, K_A 0.533 N m s/rad, hover 213.4 rad/s" \
+    # spins up to its hover speed, 214.5 rad/s for sd03's 3,923 N on eight rotors (the line of
+    # slope K_T = 4.664 N s/rad through the rig's mean point, 469.5 N at 210 rad/s).
+    grep -q "autopilot: plant from .*sd03_propeller_rig_coarse.json: K_T 4.664 N s/rad, K_A 0.524 N m s/rad, hover 214.5 rad/s" \
       "$work/r/autopilot.log" || fail "the autopilot did not take the rig's plant: $(cat "$work/r/autopilot.log")"
-    grep -q "spin-up 0.002 s to 213.4 rad/s" "$work/r/fluid.log" || fail "the fluid did not spin up to the rig's hover speed"
+    grep -q "spin-up 0.002 s to 214.5 rad/s" "$work/r/fluid.log" || fail "the fluid did not spin up to the rig's hover speed"
     # And the bemt flight of the same scenario beside it.
     grep -E -q "^ +paper +resolved +bemt$" "$work/r/comparison.txt" && grep -E -q "^flight time \[s\] +- +0.00 +0.00$" "$work/r/comparison.txt" \
       || fail "no comparison with the bemt flight: $(cat "$work/r/comparison.txt" "$work/r/bemt.log" 2>&1 | tail -20)"
