@@ -119,8 +119,9 @@ std::uint64_t run(const service::ServiceOptions& o, bus::Participant& participan
   }
   // Final handshake: the fluid answers the last state too, so everything has been delivered.
   (void)loads_in.wait_for(k);
-  state_out.wait_for_acknowledgments(std::chrono::seconds(5));
+  const auto undelivered = bus::finish_delivery(o.timeouts.delivery, state_out);
   stats.write(o.stats_path, "dynamics");
+  bus::require_delivered(undelivered);
   return k;
 }
 
