@@ -152,8 +152,8 @@ TEST_P(StepWriterAgainstAStoppedReader, FinishSaysTheLastStepsWereNotDeliveredTo
   const auto undelivered = bus::finish_delivery(30s, writer);
   const auto waited = std::chrono::steady_clock::now() - start;
   ASSERT_EQ(undelivered.size(), 1u);
-  EXPECT_NE(undelivered[0].find("dynamics: VehicleState: steps were not delivered: 1 matched reader left (lease expired: "
-                                "stopped or dead) while step 10 had waited "),
+  EXPECT_NE(undelivered[0].find("dynamics: VehicleState: steps were not delivered: a matched reader it waited for left "
+                                "(lease expired: stopped or dead) when step 10 had waited "),
             std::string::npos)
       << undelivered[0];
   EXPECT_LT(waited, 15s) << "the lease, not the deadline, ends the wait";

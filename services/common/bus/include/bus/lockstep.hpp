@@ -237,11 +237,11 @@ class StepWriter {
 
  private:
   std::string lost_readers_sentence(int lost, std::uint64_t step, clock::duration waited) const {
-    return role_ + ": " + std::string(topic()) + ": steps were not delivered: " + std::to_string(lost) +
-           " matched reader" + (lost == 1 ? "" : "s") + " left (lease expired: stopped or dead) while step " +
-           std::to_string(step) + " had waited " +
+    return role_ + ": " + std::string(topic()) + ": steps were not delivered: a matched reader it waited for left "
+           "(lease expired: stopped or dead) when step " + std::to_string(step) + " had waited " +
            std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(waited).count()) +
-           " ms for its acknowledgment; it did not receive every step";
+           " ms for its acknowledgment (" + std::to_string(lost) + " reader" + (lost == 1 ? "" : "s") +
+           " left meanwhile); it did not receive every step";
   }
 
   Writer<T> writer_;
