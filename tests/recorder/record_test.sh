@@ -211,20 +211,23 @@ PY
     observer=$!
     pids+=("$observer")
     for _ in $(seq 100); do grep -q ready "$work/observer.txt" 2>/dev/null && break; sleep 0.05; done
-    start=$SECONDS rc=0
+    rc=0
     fly --domain "$domain" --dds "$vendor" --end-time 6 --no-compare --out "$work/f" > "$work/f.out" 2> "$work/f.err" || rc=$?
-    elapsed=$((SECONDS - start))
-    grep -q "stopping at step 5900" "$work/observer.txt" || fail "the observer did not stop at step 5900: $(cat "$work/observer.txt" "$work/observer.err")"
+    ended=$(date +%s)
+    stopped=$(sed -n 's/^stopping at step 5900 at \([0-9]*\) s$/\1/p' "$work/observer.txt")
+    [[ -n "$stopped" ]] || fail "the observer did not stop at step 5900: $(cat "$work/observer.txt" "$work/observer.err")"
     kill -KILL "$observer" 2>/dev/null || true
     ((rc != 0)) || fail "the flight ended with status 0 though the stopped observer lacks its last steps: $(cat "$work/f.err")"
-    ((elapsed < 40)) || fail "the flight took ${elapsed} s to end: its writers waited for the stopped observer too long"
+    # The observer's lease (3 s) ends the writers' wait, not their 30 s deadline.
+    elapsed=$((ended - stopped))
+    ((elapsed < 25)) || fail "the flight ended ${elapsed} s after the observer stopped: its writers waited for it too long"
     [[ $(sed -n 's/^ *"steps": *\([0-9]*\).*/\1/p' "$work/f/summary.json") == 6000 ]] || fail "the flight did not fly to its end"
     for topic in VehicleState RotorCommand BodyLoads; do
       grep -q "$topic: steps were not delivered" "$work/f.err" || fail "no line says that $topic's steps were not delivered: $(cat "$work/f.err")"
     done
     grep -q "last steps were not delivered to every matched reader" "$work/f.err" || fail "flight.sh does not say why it failed: $(cat "$work/f.err")"
     ! grep -q "restart" "$work/f.err" || fail "flight.sh restarted the flight"
-    echo "stopped observer: the flight ended in ${elapsed} s with status $rc:"
+    echo "stopped observer: the flight ended ${elapsed} s after the observer stopped, with status $rc:"
     grep "steps were not delivered" "$work/f.err" | sed 's/^/  /'
     ;;
   recorded_flight_counts_and_values_match_history)

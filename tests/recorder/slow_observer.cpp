@@ -75,7 +75,9 @@ int main(int argc, char** argv) {
   while (!last && states.next(step, gaps, &last)) {
     if (first < 0) first = static_cast<long long>(step);
     if (static_cast<long long>(step) == stop_at) {
-      std::printf("stopping at step %llu\n", static_cast<unsigned long long>(step));
+      const auto now = std::chrono::system_clock::now().time_since_epoch();
+      std::printf("stopping at step %llu at %lld s\n", static_cast<unsigned long long>(step),
+                  static_cast<long long>(std::chrono::duration_cast<std::chrono::seconds>(now).count()));
       std::fflush(stdout);
       std::raise(SIGSTOP);
     }
