@@ -1,5 +1,5 @@
 # Recorder suite: the MCAP library (unit tests), and flights recorded, replayed, killed and
-# recovered, checked with Foxglove's JavaScript readers (record_test.sh, DDS domains 150-159).
+# recovered, checked with Foxglove's JavaScript readers (record_test.sh, DDS domains 150-161).
 find_package(ZLIB REQUIRED)
 add_executable(mcap_tests mcap_test.cpp)
 target_link_libraries(mcap_tests PRIVATE flight_mcap GTest::gtest_main ZLIB::ZLIB ${ZSTD_LIBRARY})

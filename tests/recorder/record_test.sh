@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Recorder flight tests: a bemt flight recorded by deploy/flight.sh, read with Foxglove's
 # JavaScript MCAP and OMG IDL readers (js/check_mcap.js), replayed into a second recorder,
-# and a recorder killed with SIGKILL then recovered. DDS domains 150-159.
+# and a recorder killed with SIGKILL then recovered. DDS domains 150-161.
 #   record_test.sh CASE [VENDOR]  (exit 77 = skipped: node or the npm packages are missing)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
