@@ -35,6 +35,22 @@ TEST(RevolutionMeans, OneStepPerRevolutionIsEveryStepsValue) {
   EXPECT_EQ(r.means(0), (std::vector<double>{5.0, -2.0, 0.25}));
 }
 
+TEST(RevolutionMeans, RestoredMeansGoOnAsTheUninterruptedOnes) {
+  const long steps = 3;
+  RevolutionMeans whole(2, steps);
+  for (long n = 1; n <= 3 * steps; ++n) whole.add(std::vector<double>{static_cast<double>(n), 1.0});
+  RevolutionMeans resumed(2, steps);
+  resumed.restore({{2.0, 5.0}, {1.0, 1.0}});  // the first two revolutions, as a checkpoint has them
+  EXPECT_EQ(resumed.revolutions(), 2);
+  for (long n = 2 * steps + 1; n <= 3 * steps; ++n) resumed.add(std::vector<double>{static_cast<double>(n), 1.0});
+  EXPECT_EQ(resumed.means(0), whole.means(0));
+  EXPECT_EQ(resumed.means(1), whole.means(1));
+  EXPECT_THROW(resumed.restore({{1.0}}), std::invalid_argument);              // one signal of two
+  EXPECT_THROW(resumed.restore({{1.0, 2.0}, {1.0}}), std::invalid_argument);  // rows of two lengths
+  resumed.add(std::vector<double>{1.0, 1.0});
+  EXPECT_THROW(resumed.restore({{1.0}, {1.0}}), std::logic_error);  // a revolution under way
+}
+
 TEST(RevolutionMeans, RefusesNoSignalsNoStepsAndAWrongNumberOfValues) {
   EXPECT_THROW(RevolutionMeans(0, 4), std::invalid_argument);
   EXPECT_THROW(RevolutionMeans(1, 0), std::invalid_argument);

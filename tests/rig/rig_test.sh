@@ -23,10 +23,17 @@ rig_190() {  # fluid_rig at 190 rad/s with the first run's settings and more opt
 }
 rig_190 --revolutions 2 --save-flow "$work/two.flow" --out "$work/two.json"
 rig_190 --revolutions 1 --start-flow "$work/two.flow" --out "$work/third.json"
-/usr/bin/python3 - "$work/rig.json" "$work/third.json" <<'PY'
+# Checkpoints: a run of two revolutions leaves one, a run of three continues from it, and the
+# second asking for three again only reads it.
+rig_190 --revolutions 2 --checkpoint "$work/check.json" --out "$work/check2.json"
+rig_190 --revolutions 3 --checkpoint "$work/check.json" --out "$work/check3.json"
+rig_190 --revolutions 3 --checkpoint "$work/check.json" --out "$work/check3again.json"
+grep -q "continued from $work/check.json after 2 revolutions" "$work/rig.log" || fail "no resume logged"
+/usr/bin/python3 - "$work/rig.json" "$work/third.json" "$work/check3.json" "$work/check3again.json" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
 third = json.load(open(sys.argv[2]))
+resumed = [json.load(open(f))["runs"][0] for f in sys.argv[3:5]]
 def check(ok, what):
     if not ok: sys.exit("FAILED: " + what + ": " + json.dumps(r))
 a, b = (run["rotors"][0] for run in r["runs"])
@@ -50,6 +57,15 @@ check(abs(b["torque_coefficient"] / a["torque_coefficient"] - 1) < 0.15, "C_Q ne
 # the bit (the flow file holds the state, the BDF2 history and the rotor angles).
 for key in ("revolution_mean_thrust_N", "revolution_mean_torque_Nm"):
     check(third["runs"][0][key][0] == r["runs"][0][key][2], "continued from the saved flow: " + key)
+# Continued from a checkpoint: all three revolution means and the result are the uninterrupted
+# run's, to the bit; a run that finds its checkpoint finished steps no more.
+for run in resumed:
+    check(run["revolutions"] == 3 and run["stop"] == "revolutions", "checkpoint: three revolutions")
+    for key in ("revolution_mean_thrust_N", "revolution_mean_torque_Nm"):
+        check(run[key] == r["runs"][0][key], "continued from the checkpoint: " + key)
+    check(run["rotors"][0]["blade_torque"] == r["runs"][0]["rotors"][0]["blade_torque"], "checkpoint: blade torque")
+check(resumed[0]["inner_iterations"]["steps"] == third["runs"][0]["inner_iterations"]["steps"] > 0 and resumed[1]["inner_iterations"]["steps"] == 0,
+      "checkpoint: the resumed run steps one revolution, the finished one none")
 print("rig: C_T %.4f / %.4f, C_Q %.5f / %.5f, K_T %.2f N s/rad, K_A %.3f N m s/rad" % (
     a["thrust_coefficient"], b["thrust_coefficient"], a["torque_coefficient"], b["torque_coefficient"],
     r["K_T_N_s_per_rad"], r["K_A_N_m_s_per_rad"]))

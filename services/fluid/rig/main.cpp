@@ -147,6 +147,9 @@ int main(int argc, char** argv) {
                  "start every run from this flow file (a --save-flow of the same mesh) instead of rest")
       ->check(CLI::ExistingFile);
   app.add_option("--save-flow", o.save_flow_path, "write the run's final flow here (one --speed)");
+  app.add_option("--checkpoint", o.checkpoint_path,
+                 "after every revolution save the run here (FILE, FILE.flow0, FILE.flow1; one --speed); if FILE "
+                 "exists, continue from it as the uninterrupted run would");
   app.add_flag("--log-steps", o.resolved.log_steps, "print every step's sub-steps, inner iterations, residuals and loads");
   app.add_option("--out", out_path, "write the results as JSON here");
   resolved::RankOptions rank_options;

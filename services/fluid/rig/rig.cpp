@@ -3,13 +3,19 @@
 #include "flight/json_config.hpp"
 #include "flight/scenario.hpp"
 #include "flight/vehicle.hpp"
+#include "flight/file_sync.hpp"
 #include "resolved/ranks.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 
 namespace flight::rig {
@@ -72,19 +78,64 @@ void ramp_up(resolved::ResolvedFlow& flow, const fluid::BodyMotion& held, std::s
   }
 }
 
-void log_revolution(const RigRun& run, long n, long max_steps, double wall_s) {
+// The checkpoint (RigOptions::checkpoint_path): which of the two flow files.
+std::string checkpoint_flow(const std::string& path, int which) { return path + ".flow" + std::to_string(which); }
+
+// After revolution run.revolutions, at step n: the flow into the file the checkpoint does not
+// name now, then the checkpoint naming it (so it always names a whole flow).
+void write_checkpoint(const resolved::ResolvedFlow& flow, const RigOptions& o, const RigRun& run, long n,
+                      long ramp_steps, const resolved::RevolutionMeans& revolutions, std::size_t signals) {
+  const int which = run.revolutions % 2;
+  flow.save(checkpoint_flow(o.checkpoint_path, which));
+  nlohmann::json means = nlohmann::json::array();
+  for (std::size_t s = 0; s < signals; ++s) means.push_back(revolutions.means(s));
+  const nlohmann::json document = {{"speed_rad_s", run.speed_rad_s}, {"time_step_s", run.time_step_s},
+                                   {"ramp_steps", ramp_steps}, {"steps", n}, {"revolutions", run.revolutions},
+                                   {"flow", which}, {"means", means}};
+  write_file_atomically(o.checkpoint_path, document.dump() + "\n");
+}
+
+// Continues from the checkpoint if there is one: restores the flow and the revolution means and
+// returns the steps already run after the ramp (0: none, start afresh).
+long resume_checkpoint(resolved::ResolvedFlow& flow, const RigOptions& o, const RigRun& run, long ramp_steps,
+                       resolved::RevolutionMeans& revolutions) {
+  if (o.checkpoint_path.empty() || !std::filesystem::exists(o.checkpoint_path)) return 0;
+  const std::string& path = o.checkpoint_path;
+  nlohmann::json c;
+  try {
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    c = nlohmann::json::parse(text.str());
+    if (c.at("speed_rad_s").get<double>() != run.speed_rad_s || c.at("time_step_s").get<double>() != run.time_step_s ||
+        c.at("ramp_steps").get<long>() != ramp_steps)
+      throw ConfigError("--checkpoint " + path + ": a run at " + c.at("speed_rad_s").dump() + " rad/s, dt " +
+                        c.at("time_step_s").dump() + " s, " + c.at("ramp_steps").dump() + " ramp steps, not this one (" +
+                        std::to_string(run.speed_rad_s) + " rad/s, dt " + std::to_string(run.time_step_s) + " s, " +
+                        std::to_string(ramp_steps) + ")");
+    revolutions.restore(c.at("means").get<std::vector<std::vector<double>>>());
+  } catch (const nlohmann::json::exception& e) {
+    throw ConfigError("--checkpoint " + path + ": not a rig checkpoint (" + e.what() + ")");
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError("--checkpoint " + path + ": " + e.what());
+  }
+  flow.restore(checkpoint_flow(path, c.at("flow").get<int>()));
+  return c.at("steps").get<long>();
+}
+
+// n: the step; wall_s: the wall time of the steps_run since the start or resume.
+void log_revolution(const RigRun& run, long n, long steps_run, long max_steps, double wall_s) {
   const RotorMeans& m = run.rotors[0];
   std::fprintf(stderr, "rig: %.1f rad/s revolution %d (t = %.3f s): thrust %.1f N (limit %.1f +- %.1f), torque %.1f N m "
                "(limit %.1f +- %.1f), blades %.1f N %.1f N m, change %.2f%%, %.1f s wall, ~%.0f s left at most\n",
                run.speed_rad_s, run.revolutions, run.ramp_s + static_cast<double>(n) * run.time_step_s, m.thrust.last,
                m.thrust.value, m.thrust.uncertainty, m.torque.last, m.torque.value, m.torque.uncertainty,
                m.blade_thrust.last, m.blade_torque.last, 100.0 * run.last_change, wall_s,
-               wall_s * static_cast<double>(max_steps - n) / static_cast<double>(n));
+               wall_s * static_cast<double>(max_steps - n) / static_cast<double>(std::max(steps_run, 1L)));
 }
 
 RigRun run_at(const Vehicle& vehicle, const Scenario& scenario, const RigOptions& o, double speed) {
   resolved::ResolvedFlow flow(vehicle, scenario, o.resolved, o.ranks);
-  if (!o.start_flow_path.empty()) flow.restore(o.start_flow_path);
   const bool log = speaks(o.ranks);
   const std::size_t rotors = vehicle.rotors.size();
   const std::vector<double> speeds(rotors, speed);
@@ -102,23 +153,40 @@ RigRun run_at(const Vehicle& vehicle, const Scenario& scenario, const RigOptions
   held.velocity_world = -o.free_stream_m_s;
   const long ramp_steps = std::lround(o.ramp_s / dt);
   run.ramp_s = static_cast<double>(ramp_steps) * dt;
-  ramp_up(flow, held, rotors, speed, ramp_steps, dt, log);
-
   resolved::RevolutionMeans revolutions(rotors * part_count, steps_per_revolution);
-  const auto start = std::chrono::steady_clock::now();
-  for (long n = 1; n <= max_steps; ++n) {
-    // (a line per step, if asked, comes from the flow: ResolvedOptions::log_steps)
-    if (!revolutions.add(rig_signals(flow.step(held, speeds, dt)))) continue;
-    ++run.revolutions;
+  const long resumed_at = resume_checkpoint(flow, o, run, ramp_steps, revolutions);
+  // After each closed revolution (at step n): the limits so far, and whether that ends the run.
+  const auto close_revolution = [&](long n) {
+    run.revolutions = static_cast<int>(revolutions.revolutions());
     summarise(run, revolutions, rotors, o);
     run.simulated_s = run.ramp_s + static_cast<double>(n) * dt;
-    if (log) log_revolution(run, n, max_steps, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     if (o.fixed_revolutions > 0) {
-      if (run.revolutions == o.fixed_revolutions) run.stop = "revolutions";
+      if (run.revolutions >= o.fixed_revolutions) run.stop = "revolutions";
     } else if (run.settled) {
       run.stop = "settled";
     }
-    if (!run.stop.empty()) break;
+  };
+  if (resumed_at > 0) {
+    if (log)
+      std::fprintf(stderr, "rig: %.1f rad/s continued from %s after %ld revolutions (t = %.3f s)\n", speed,
+                   o.checkpoint_path.c_str(), revolutions.revolutions(),
+                   run.ramp_s + static_cast<double>(resumed_at) * dt);
+    close_revolution(resumed_at);
+  } else {
+    if (!o.start_flow_path.empty()) flow.restore(o.start_flow_path);
+    ramp_up(flow, held, rotors, speed, ramp_steps, dt, log);
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  for (long n = resumed_at + 1; n <= max_steps && run.stop.empty(); ++n) {
+    // (a line per step, if asked, comes from the flow: ResolvedOptions::log_steps)
+    if (!revolutions.add(rig_signals(flow.step(held, speeds, dt)))) continue;
+    close_revolution(n);
+    if (!o.checkpoint_path.empty())
+      write_checkpoint(flow, o, run, n, ramp_steps, revolutions, rotors * part_count);
+    if (log)
+      log_revolution(run, n, n - resumed_at, max_steps,
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   run.inner = flow.summary();
   run.sub_steps_per_step = flow.last_step().sub_steps;
@@ -150,6 +218,11 @@ RigResult run_rig(const RigOptions& o) {
   if (!o.save_flow_path.empty() && o.speeds_rad_s.size() != 1)
     throw ConfigError("--save-flow: expected one --speed (the file holds one run's flow), found " +
                       std::to_string(o.speeds_rad_s.size()));
+  if (!o.checkpoint_path.empty() && o.speeds_rad_s.size() != 1)
+    throw ConfigError("--checkpoint: expected one --speed (the file holds one run), found " +
+                      std::to_string(o.speeds_rad_s.size()));
+  if (!o.checkpoint_path.empty() && resolved::rank_count(o.ranks) > 1)
+    throw ConfigError("--checkpoint: one rank only, found " + std::to_string(resolved::rank_count(o.ranks)));
   if (o.max_revolutions < 1)
     throw ConfigError("--max-revolutions: expected at least 1, found " + std::to_string(o.max_revolutions));
   try {

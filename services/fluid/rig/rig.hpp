@@ -36,6 +36,13 @@ struct RigOptions {
   // flow to save_flow_path (one speed only). "" = neither.
   std::string start_flow_path;
   std::string save_flow_path;
+  // Checkpoints (one speed only, one rank): after every revolution the flow goes to
+  // checkpoint_path + ".flow0" or ".flow1" by turns, then checkpoint_path (JSON, written
+  // atomically) names it with the run's step count and every revolution mean so far. A run that
+  // finds checkpoint_path continues from it (no ramp, no start flow) as the uninterrupted run
+  // would, revolution means and limits to the bit; a finished run's checkpoint just gives its
+  // result again. The inner-iteration summary and the wall times are those since the resume.
+  std::string checkpoint_path;
   MPI_Comm ranks = MPI_COMM_NULL;                          // the flow's MPI ranks (resolved/ranks.hpp); null: one
 };
 

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace flight::resolved {
@@ -112,6 +113,17 @@ bool RevolutionMeans::add(std::span<const double> values) {
   }
   steps_ = 0;
   return true;
+}
+
+void RevolutionMeans::restore(std::vector<std::vector<double>> means) {
+  if (steps_ != 0) throw std::logic_error("RevolutionMeans::restore: a revolution is under way");
+  if (means.size() != means_.size())
+    throw std::invalid_argument("RevolutionMeans::restore: expected " + std::to_string(means_.size()) +
+                                " signals, found " + std::to_string(means.size()));
+  for (const auto& row : means)
+    if (row.size() != means.front().size())
+      throw std::invalid_argument("RevolutionMeans::restore: expected as many means for every signal");
+  means_ = std::move(means);
 }
 
 Asymptote estimate_asymptote(std::span<const double> means, const SettlingOptions& o) {

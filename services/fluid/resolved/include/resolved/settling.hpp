@@ -72,6 +72,11 @@ class RevolutionMeans {
   long revolutions() const { return static_cast<long>(means_.front().size()); }
   // The signal's means of the revolutions closed so far, oldest first.
   const std::vector<double>& means(std::size_t signal) const { return means_.at(signal); }
+  // Continues from earlier revolutions (a checkpoint's): means[signal][revolution], one row per
+  // signal, all of one length, in place of those so far. Only between revolutions
+  // (std::logic_error with a revolution under way; std::invalid_argument for another signal
+  // count or rows of different lengths).
+  void restore(std::vector<std::vector<double>> means);
 
  private:
   long steps_per_revolution_;
