@@ -29,6 +29,10 @@ rig_190 --revolutions 2 --checkpoint "$work/check.json" --out "$work/check2.json
 rig_190 --revolutions 3 --checkpoint "$work/check.json" --out "$work/check3.json"
 rig_190 --revolutions 3 --checkpoint "$work/check.json" --out "$work/check3again.json"
 grep -q "continued from $work/check.json after 2 revolutions" "$work/rig.log" || fail "no resume logged"
+status=0
+"$build/services/fluid/rig/fluid_rig" --vehicle "$here/vehicles/isolated_rotor.json" --mesh-dir "$work/mesh" \
+  --speed 230 --inner-iterations 2 --revolutions 3 --checkpoint "$work/check.json" 2> "$work/other.log" || status=$?
+[[ $status == 2 ]] && grep -q "check.json: a run at 190" "$work/other.log" || fail "another speed's checkpoint not refused"
 /usr/bin/python3 - "$work/rig.json" "$work/third.json" "$work/check3.json" "$work/check3again.json" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
