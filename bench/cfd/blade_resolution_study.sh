@@ -5,7 +5,8 @@
 # criterion: every limit known to 1 %), one run per blade size. Prints a table: blade size,
 # cells, surface elements per chord at root and tip (chord / blade size), the settled thrust and
 # torque with their uncertainty, FM = T^1.5 / (sqrt(2 rho A) Q Omega), each against the finest
-# size, revolutions, why it stopped, and wall time; writes the rig's JSON per run.
+# size, revolutions, why it stopped, the inner iterations' median residual drop per fluid step
+# (since the last resume) and wall time; writes the rig's JSON per run.
 # A study for the README, not a CI test: a settled run takes 30-70 minutes at one thread.
 #   blade_resolution_study.sh [--sizes "0.0105 0.0075"] [--limiter barth_jespersen|default|NAME]
 #                             [--out DIR] [--rig "more fluid_rig options"] [--parallel N]
@@ -108,16 +109,16 @@ for size in sizes:
             walls = re.findall(r"([0-9.]+) s wall", attempt)
             wall += float(walls[-1]) if walls else 0.0
     rows.append((float(size), size, cells, t, m["thrust"]["uncertainty"], q, m["torque"]["uncertainty"], fm,
-                 run["revolutions"], run["stop"], wall))
+                 run["revolutions"], run["stop"], wall, run["inner_iterations"]["median_residual_drop"]))
 if rows:
     finest = min(rows)
     print(f"limiter {limiter}; settled limits (blades and hub) +- their uncertainty")
     print("| blade size [m] | cells | per chord root / tip | thrust [N] | torque [N m] | FM | thrust, torque vs finest |"
-          " revolutions | stop | wall [s] |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+          " revolutions | stop | residual drop per fluid step (median) | wall [s] |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     fmt = lambda u: "%.2f" % u if u is not None else "?"
-    for h, size, cells, t, dt, q, dq, fm, revs, stop, wall in sorted(rows, reverse=True):
+    for h, size, cells, t, dt, q, dq, fm, revs, stop, wall, drop in sorted(rows, reverse=True):
         print(f"| {size} | {cells} | {prop['root_chord_m'] / h:.1f} / {prop['tip_chord_m'] / h:.1f} |"
               f" {t:.1f} +- {fmt(dt)} | {q:.2f} +- {fmt(dq)} | {fm:.3f} |"
-              f" {100 * (t / finest[3] - 1):+.1f} %, {100 * (q / finest[5] - 1):+.1f} % | {revs} | {stop} | {wall:.0f} |")
+              f" {100 * (t / finest[3] - 1):+.1f} %, {100 * (q / finest[5] - 1):+.1f} % | {revs} | {stop} | {drop:.2f} | {wall:.0f} |")
 PY
