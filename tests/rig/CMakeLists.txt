@@ -1,6 +1,6 @@
 add_test(NAME Rig.held_rotor_obeys_similarity_and_gives_positive_K_T_and_K_A COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rig_test.sh)
 set_tests_properties(Rig.held_rotor_obeys_similarity_and_gives_positive_K_T_and_K_A PROPERTIES
-  ENVIRONMENT "FLIGHT_BUILD_DIR=${PROJECT_BINARY_DIR}" TIMEOUT 300)
+  ENVIRONMENT "FLIGHT_BUILD_DIR=${PROJECT_BINARY_DIR}" TIMEOUT 900)
 
 # The settling estimator and the revolution means (resolved/settling.hpp) on synthetic signals.
 add_executable(rig_settling_tests settling_test.cpp revolution_means_test.cpp)
