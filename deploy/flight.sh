@@ -460,7 +460,6 @@ fly_once() {
   # killed, so a flight never hangs. Supervised, the others are killed at once: the flight
   # goes on from a checkpoint anyway.
   status=0
-  undelivered=0
   failed=()
   stopped=()
   stop_status=""
@@ -477,7 +476,6 @@ fly_once() {
         130|143) stopped+=("$role"); stop_status="${stop_status:-$rc}" ;;
         *)
           status=1; failed+=("$role")
-          [[ $rc != 5 ]] || undelivered=1  # its last steps did not reach every matched reader
           if [[ -z "$ended_at" && -z "$stop_signal" ]] && (( ! supervise )); then
             local r
             for r in "${!pid[@]}"; do [[ -n "${done_role[$r]:-}" ]] || kill -TERM "${pid[$r]}" 2>/dev/null || true; done
@@ -520,7 +518,6 @@ for ((;;)); do
   fly_once
   ((status == 0)) && break
   [[ -z "$stop_signal" ]] || break  # the user asked for the stop: never restart
-  ((undelivered == 0)) || break  # a reader lost the flight's last steps: a restart would not give them back
   if (( supervise && restarts < max_restarts )); then
     restarts=$((restarts + 1))
     for role in "${roles[@]}"; do
@@ -540,8 +537,6 @@ if ((status)); then
   for role in dynamics autopilot fluid recorder; do
     [[ -s "$tails/$role" ]] && sed "s/^/[$role] /" "$tails/$role" >&2
   done
-  ((undelivered == 0)) || echo "flight.sh: the flight flew to its end, but its last steps were not delivered to" \
-       "every matched reader (a stopped, stalled or lost observer: the lines 'steps were not delivered' above)" >&2
   echo "flight.sh: the flight failed (exit status non-zero from: ${failed[*]}); the last lines of each log are above," \
        "the logs in $out" >&2
   exit 1

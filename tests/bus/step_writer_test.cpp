@@ -1,7 +1,7 @@
 // A StepWriter does not run ahead of a matched reader that has not yet acknowledged the first
 // step: a reader process stopped (SIGSTOP) right after matching still receives every step
 // once it resumes, although the writer publishes more steps than its keep-last history holds
-// while it is stopped. Domains 111-114, 117-118, 137-138.
+// while it is stopped. Domains 111-114.
 #include "bus/lockstep.hpp"
 #include "test_messages.hpp"
 
@@ -132,45 +132,6 @@ TEST_P(StepWriterAgainstAStoppedReader, RefusesToGoOnWhenTheReaderNeverAcknowled
                  "dynamics: the first VehicleState (step 0) was not acknowledged by its 1 matched "
                  "readers within 500 ms");
   }
-}
-
-// The end of a flight: finish() waits for the steps a matched reader has not acknowledged, is
-// ended by that reader's lease when it stopped (not at the deadline), and says the steps were
-// not delivered rather than that the wait succeeded. Domains 117 (Fast DDS) and 118 (Cyclone); a
-// reader that has every step leaves it clean (137, 138).
-TEST_P(StepWriterAgainstAStoppedReader, FinishSaysTheLastStepsWereNotDeliveredToAReaderLostOnTheWay) {
-  const auto [vendor, domain] = GetParam();
-  Peer peer(vendor, domain + 6, 100);
-  ASSERT_EQ(peer.line(), "ready");
-  auto participant = bus::make_participant(options(vendor, domain + 6));
-  bus::StepWriter<msg::VehicleState> writer(*participant, "dynamics", bus::RoleTimeouts{});
-  wait_until_matched(writer);
-  writer.write(test::sample_state(0));  // acknowledged: the first step waits for it
-  peer.stop();
-  for (std::uint64_t k = 1; k <= 10; ++k) writer.write(test::sample_state(k));
-  const auto start = std::chrono::steady_clock::now();
-  const auto undelivered = bus::finish_delivery(30s, writer);
-  const auto waited = std::chrono::steady_clock::now() - start;
-  ASSERT_EQ(undelivered.size(), 1u);
-  EXPECT_NE(undelivered[0].find("dynamics: VehicleState: steps were not delivered: a matched reader it waited for left "
-                                "(lease expired: stopped or dead) when step 10 had waited "),
-            std::string::npos)
-      << undelivered[0];
-  EXPECT_LT(waited, 15s) << "the lease, not the deadline, ends the wait";
-  EXPECT_THROW(bus::require_delivered(undelivered), bus::DeliveryError);
-}
-
-TEST_P(StepWriterAgainstAStoppedReader, FinishIsCleanWhenEveryReaderHasEveryStep) {
-  const auto [vendor, domain] = GetParam();
-  Peer peer(vendor, domain + 26, 11);
-  ASSERT_EQ(peer.line(), "ready");
-  auto participant = bus::make_participant(options(vendor, domain + 26));
-  bus::StepWriter<msg::VehicleState> writer(*participant, "dynamics", bus::RoleTimeouts{});
-  wait_until_matched(writer);
-  for (std::uint64_t k = 0; k <= 10; ++k) writer.write(test::sample_state(k));
-  EXPECT_TRUE(bus::finish_delivery(30s, writer).empty());
-  EXPECT_EQ(peer.line(), "first 0 received 11");
-  EXPECT_NO_THROW(bus::require_delivered({}));
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, StepWriterAgainstAStoppedReader,

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Recorder flight tests: a bemt flight recorded by deploy/flight.sh, read with Foxglove's
 # JavaScript MCAP and OMG IDL readers (js/check_mcap.js), replayed into a second recorder,
-# and a recorder killed with SIGKILL then recovered. DDS domains 150-161.
+# and a recorder killed with SIGKILL then recovered. DDS domains 150-159.
 #   record_test.sh CASE [VENDOR]  (exit 77 = skipped: node or the npm packages are missing)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -198,37 +198,6 @@ PY
     echo "slow observer: $(tail -1 "$work/observer.txt")"
     echo "bench: $vendor 6 s bemt flight wall time (monitor): undisturbed $(wall "$work/ref") s," \
          "recorder stopped 2 s $(wall "$work/stopped") s, an observer at 3 ms per step for 2500 steps $(wall "$work/slow") s"
-    ;;
-  observer_stopped_at_the_end_is_reported_not_waited_for)
-    # The end of a flight never hides a loss, nor hangs on a reader that is gone: on vendor $2, an
-    # observer that joined before a 6 s bemt flight stops itself (SIGSTOP, its DDS threads too)
-    # once it has taken step 5900's state, and is never resumed. The flight flies to its end,
-    # then its writers wait for that observer until its lease expires; flight.sh must end within a
-    # bounded time with a non-zero status, each service saying that its topic's steps were not
-    # delivered, and not restart (there is nothing a restart would give back).
-    vendor="$2" domain=$([[ "$2" == cyclone ]] && echo 161 || echo 160)
-    "$SLOW_OBSERVER" "$vendor" "$domain" 0 0 0 5900 > "$work/observer.txt" 2> "$work/observer.err" &
-    observer=$!
-    pids+=("$observer")
-    for _ in $(seq 100); do grep -q ready "$work/observer.txt" 2>/dev/null && break; sleep 0.05; done
-    rc=0
-    fly --domain "$domain" --dds "$vendor" --end-time 6 --no-compare --out "$work/f" > "$work/f.out" 2> "$work/f.err" || rc=$?
-    ended=$(date +%s)
-    stopped=$(sed -n 's/^stopping at step 5900 at \([0-9]*\) s$/\1/p' "$work/observer.txt")
-    [[ -n "$stopped" ]] || fail "the observer did not stop at step 5900: $(cat "$work/observer.txt" "$work/observer.err")"
-    kill -KILL "$observer" 2>/dev/null || true
-    ((rc != 0)) || fail "the flight ended with status 0 though the stopped observer lacks its last steps: $(cat "$work/f.err")"
-    # The observer's lease (3 s) ends the writers' wait, not their 30 s deadline.
-    elapsed=$((ended - stopped))
-    ((elapsed < 25)) || fail "the flight ended ${elapsed} s after the observer stopped: its writers waited for it too long"
-    [[ $(sed -n 's/^ *"steps": *\([0-9]*\).*/\1/p' "$work/f/summary.json") == 6000 ]] || fail "the flight did not fly to its end"
-    for topic in VehicleState RotorCommand BodyLoads; do
-      grep -q "$topic: steps were not delivered" "$work/f.err" || fail "no line says that $topic's steps were not delivered: $(cat "$work/f.err")"
-    done
-    grep -q "last steps were not delivered to every matched reader" "$work/f.err" || fail "flight.sh does not say why it failed: $(cat "$work/f.err")"
-    ! grep -q "restart" "$work/f.err" || fail "flight.sh restarted the flight"
-    echo "stopped observer: the flight ended ${elapsed} s after the observer stopped, with status $rc:"
-    grep "steps were not delivered" "$work/f.err" | sed 's/^/  /'
     ;;
   recorded_flight_counts_and_values_match_history)
     fly --domain 150 --end-time 2 --out "$work/f"

@@ -3,13 +3,10 @@
 // each message of the steps FROM .. TO-1 (an observer whose application is slow while its DDS
 // threads keep up), and checks that each topic's steps come once each and in order. Prints
 //   "first <step> last <step> steps <n> gaps <g>"
-// (exit 0 when no step was missing or repeated, 1 otherwise). With STOP_AT, it stops itself
-// (SIGSTOP) once it has taken that step's state, as a process that hangs or is suspended: its
-// DDS threads stop too, and it is never resumed.
+// (exit 0 when no step was missing or repeated, 1 otherwise).
 #include "bus/bus.hpp"
 
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -52,11 +49,10 @@ class Follower {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 6 && argc != 7) {
-    std::fprintf(stderr, "usage: slow_observer VENDOR DOMAIN DELAY_US FROM TO [STOP_AT]\n");
+  if (argc != 6) {
+    std::fprintf(stderr, "usage: slow_observer VENDOR DOMAIN DELAY_US FROM TO\n");
     return 2;
   }
-  const long long stop_at = argc == 7 ? std::atoll(argv[6]) : -1;
   bus::BusOptions options = bus::BusOptions::from_environment();
   options.vendor = argv[1];
   options.domain_id = std::atoi(argv[2]);
@@ -74,13 +70,6 @@ int main(int argc, char** argv) {
   bool last = false;
   while (!last && states.next(step, gaps, &last)) {
     if (first < 0) first = static_cast<long long>(step);
-    if (static_cast<long long>(step) == stop_at) {
-      const auto now = std::chrono::system_clock::now().time_since_epoch();
-      std::printf("stopping at step %llu at %lld s\n", static_cast<unsigned long long>(step),
-                  static_cast<long long>(std::chrono::duration_cast<std::chrono::seconds>(now).count()));
-      std::fflush(stdout);
-      std::raise(SIGSTOP);
-    }
     const bool slow = step >= from && step < to;
     if (slow) std::this_thread::sleep_for(delay);
     if (!commands.next(other, gaps) || !loads.next(other, gaps)) break;

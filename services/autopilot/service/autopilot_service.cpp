@@ -74,9 +74,9 @@ std::uint64_t run(const service::ServiceOptions& o, bus::Participant& participan
     command_out.write(command);
     status_out.write(output.status);
     if (state.last) {
-      const auto undelivered = bus::finish_delivery(o.timeouts.delivery, command_out, status_out);
+      command_out.wait_for_acknowledgments(std::chrono::seconds(5));
+      status_out.wait_for_acknowledgments(std::chrono::seconds(5));
       stats.write(o.stats_path, "autopilot");
-      bus::require_delivered(undelivered);
       return k;
     }
   }

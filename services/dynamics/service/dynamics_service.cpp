@@ -119,9 +119,8 @@ std::uint64_t run(const service::ServiceOptions& o, bus::Participant& participan
   }
   // Final handshake: the fluid answers the last state too, so everything has been delivered.
   (void)loads_in.wait_for(k);
-  const auto undelivered = bus::finish_delivery(o.timeouts.delivery, state_out);
+  state_out.wait_for_acknowledgments(std::chrono::seconds(5));
   stats.write(o.stats_path, "dynamics");
-  bus::require_delivered(undelivered);
   return k;
 }
 

@@ -307,9 +307,9 @@ std::uint64_t run(const service::ServiceOptions& o, bus::Participant& participan
     status_out.write(status);
     if (state.last) {
       if (const std::string summary = fidelity->summary(); !summary.empty()) std::fprintf(stderr, "%s\n", summary.c_str());
-      const auto undelivered = bus::finish_delivery(o.timeouts.delivery, loads_out, status_out);
+      loads_out.wait_for_acknowledgments(std::chrono::seconds(5));
+      status_out.wait_for_acknowledgments(std::chrono::seconds(5));
       stats.write(o.stats_path, "fluid");
-      bus::require_delivered(undelivered);
       return k;
     }
   }

@@ -311,11 +311,6 @@ class CycloneWriter final : public RawWriter {
   bool wait_for_acknowledgments(std::chrono::nanoseconds timeout) override {
     return dds_wait_for_acks(writer_, timeout.count()) == DDS_RETCODE_OK;
   }
-  int readers_left() const override {
-    dds_publication_matched_status_t status;
-    if (dds_get_publication_matched_status(writer_, &status) < 0) return 0;
-    return static_cast<int>(status.total_count - status.current_count);
-  }
 
  private:
   dds_entity_t writer_;

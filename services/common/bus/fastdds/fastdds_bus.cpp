@@ -137,11 +137,6 @@ class FastddsWriter final : public RawWriter {
     writer_->get_publication_matched_status(status);
     return status.current_count;
   }
-  int readers_left() const override {
-    dds::PublicationMatchedStatus status;
-    writer_->get_publication_matched_status(status);
-    return status.total_count - status.current_count;
-  }
   bool wait_for_acknowledgments(std::chrono::nanoseconds timeout) override {
     const auto ns = timeout.count();
     return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(

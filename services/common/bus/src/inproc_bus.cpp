@@ -69,7 +69,6 @@ class InprocWriter final : public RawWriter {
     return live_readers(domain_.topics[topic_]);
   }
   bool wait_for_acknowledgments(std::chrono::nanoseconds) override { return true; }  // delivery is synchronous
-  int readers_left() const override { return 0; }  // not counted: no in-process reader is lost
 
  private:
   Domain& domain_;

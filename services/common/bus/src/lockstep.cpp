@@ -1,6 +1,5 @@
 #include "bus/lockstep.hpp"
 
-#include <cstdio>
 #include <thread>
 
 namespace flight::bus {
@@ -22,14 +21,6 @@ void wait_for_matches(const std::vector<MatchRequirement>& requirements,
                           std::to_string(timeout.count()) + " ms: " + missing);
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
-}
-
-void require_delivered(const std::vector<std::string>& undelivered) {
-  if (undelivered.empty()) return;
-  for (const std::string& sentence : undelivered) std::fprintf(stderr, "%s\n", sentence.c_str());
-  throw DeliveryError("the flight's last steps were not delivered to every matched reader (" +
-                      std::to_string(undelivered.size()) + " topic" + (undelivered.size() == 1 ? "" : "s") +
-                      ", above): it did not end cleanly");
 }
 
 }  // namespace flight::bus

@@ -170,9 +170,6 @@ int run(const std::string& role, const std::function<void()>& body) {
   } catch (const bus::LockstepError& e) {
     std::cerr << role << ": error: " << e.what() << std::endl;
     return exit_lockstep;
-  } catch (const bus::DeliveryError& e) {
-    std::cerr << role << ": error: " << e.what() << std::endl;
-    return exit_undelivered;
   } catch (const bus::BusError& e) {
     std::cerr << role << ": error: DDS: " << e.what() << std::endl;
     return exit_bus;

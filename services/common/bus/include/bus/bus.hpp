@@ -57,12 +57,8 @@ class RawWriter {
   virtual void write(std::span<const std::uint8_t> cdr_bytes) = 0;
   virtual int matched_readers() const = 0;
   // Blocks until every matched reader acknowledged everything written (or the timeout
-  // passes; false then). Called before a service exits, so its last messages arrive. A
-  // reader that leaves ends the wait for it: deleted, or lost when its participant's lease
-  // expired (its process died or was stopped), which readers_left() tells apart from none.
+  // passes; false then). Called before a service exits, so its last messages arrive.
   virtual bool wait_for_acknowledgments(std::chrono::nanoseconds timeout) = 0;
-  // How many matched readers have left since the writer was created (matches ended).
-  virtual int readers_left() const = 0;
 };
 
 class RawReader {
@@ -135,7 +131,6 @@ class Writer {
   bool wait_for_acknowledgments(std::chrono::nanoseconds timeout) {
     return raw_->wait_for_acknowledgments(timeout);
   }
-  int readers_left() const { return raw_->readers_left(); }
   static TopicDescription description() {
     return {TopicTraits<T>::topic_name, TopicTraits<T>::type_name,
             TopicTraits<T>::max_serialized_size};

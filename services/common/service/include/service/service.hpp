@@ -39,11 +39,9 @@ void add_service_flags(CLI::App& app, ServiceOptions& options);
 
 // Exit codes: 0 clean end, 2 bad configuration (a file or a flag), 3 lock-step failure (a
 // role died, fell silent, or sent a gap), 4 DDS failure, 1 anything else (a file that cannot
-// be written, say), 5 the flight ended but its last steps were not delivered to every
-// matched reader (bus::finish_delivery: a stopped, stalled or lost observer); 128 + the signal
-// (130 SIGINT, 143 SIGTERM) after a stop signal, once the flight has ended cleanly at its last
-// step.
-enum ExitCode : int { exit_ok = 0, exit_other = 1, exit_config = 2, exit_lockstep = 3, exit_bus = 4, exit_undelivered = 5 };
+// be written, say); 128 + the signal (130 SIGINT, 143 SIGTERM) after a stop signal, once the
+// flight has ended cleanly at its last step.
+enum ExitCode : int { exit_ok = 0, exit_other = 1, exit_config = 2, exit_lockstep = 3, exit_bus = 4 };
 
 // Runs body, printing "<role>: error: <what>" on failure and returning the exit code; after a
 // stop signal (stop_signal()), a clean end returns 128 + the signal and says so.
