@@ -41,4 +41,6 @@ endforeach()
 # cache refused are not sent again). It passed on a loaded machine, where the flight is slower.
 # ctest lists it as "Not Run (Disabled)"; run it by hand with
 # `bash tests/recorder/record_test.sh observer_stopped_or_slowed_loses_no_step fastdds`.
+# Branch observer (not merged) waited up to 30 s at the end and failed the flight on a loss; in
+# the clean-clone CI of 2026-12-22 05:11 the observer still ended at step 5613 of 6000.
 set_tests_properties(Recorder.observer_stopped_or_slowed_loses_no_step_fastdds PROPERTIES DISABLED TRUE)
