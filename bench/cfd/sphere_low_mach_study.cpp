@@ -10,11 +10,12 @@
 //       [--limiter ...] [--wall-ghost mirror|tangential]
 #include "sphere_flow.hpp"
 
+#include "cfd/scheme_options.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <cstdio>
-#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -31,18 +32,10 @@ int main(int argc, char** argv) {
   app.add_option("--cfl", cfl, "pseudo-time CFL number")->check(CLI::PositiveNumber);
   std::string fixes = "both", pseudo_time = "rk";
   cfd::SolverConfig base;  // the limiter and the wall ghosts, as the options set them
-  const std::map<std::string, cfd::LimiterKind> limiters(std::begin(cfd::limiter_names), std::end(cfd::limiter_names));
-  app.add_option("--limiter", base.limiter, "slope limiter: none, barth_jespersen, van_albada_smooth, venkatakrishnan, michalak_ollivier_gooch or "
-                 "michalak_ollivier_gooch_switched (cfd/limiter.hpp limiter_names)")
-      ->transform(CLI::CheckedTransformer(limiters).description(""))->type_name("NAME")
-      ->default_str(std::string(cfd::limiter_name(base.limiter)));
+  cfd::add_limiter_option(app, base.limiter);
   app.add_option("--pseudo-time", pseudo_time, "pseudo-time march: rk (two-stage) or lusgs (cfd/lusgs.hpp)")
       ->check(CLI::IsMember({"rk", "lusgs"}));
-  const std::map<std::string, cfd::WallGradientGhost> ghosts(std::begin(cfd::wall_gradient_ghost_names),
-                                                             std::end(cfd::wall_gradient_ghost_names));
-  app.add_option("--wall-ghost", base.wall_gradient_ghost, "slip-wall ghosts of the gradients: mirror or tangential (cfd/residual.hpp)")
-      ->transform(CLI::CheckedTransformer(ghosts).description(""))->type_name("NAME")
-      ->default_str(std::string(cfd::wall_gradient_ghost_name(base.wall_gradient_ghost)));
+  cfd::add_wall_ghost_option(app, base.wall_gradient_ghost);
   app.add_option("--fix", fixes, "runs with the low-Mach fix on, off or both")->check(CLI::IsMember({"on", "off", "both"}));
   bool first_order = false;
   app.add_flag("--first-order", first_order, "first-order fluxes (cell values on the faces)");

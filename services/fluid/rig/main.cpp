@@ -7,8 +7,7 @@
 #include "rig.hpp"
 
 #include "resolved/ranks.hpp"
-#include "cfd/limiter.hpp"
-#include "cfd/residual.hpp"
+#include "cfd/scheme_options.hpp"
 
 #include "flight/json_config.hpp"
 
@@ -19,7 +18,6 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <optional>
 
 namespace {
@@ -130,19 +128,10 @@ int main(int argc, char** argv) {
                  "most degrees the rotor turns per fluid step; the scenario's step is split into equal fluid steps "
                  "to keep it (0 = one fluid step per scenario step)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
-  // Named values straight into the solver's options, so that --out names what ran.
-  const std::map<std::string, cfd::LimiterKind> limiters(std::begin(cfd::limiter_names), std::end(cfd::limiter_names));
-  app.add_option("--limiter", o.resolved.limiter, "slope limiter: none, barth_jespersen, van_albada_smooth, venkatakrishnan, michalak_ollivier_gooch or "
-                 "michalak_ollivier_gooch_switched (cfd/limiter.hpp limiter_names)")
-      ->transform(CLI::CheckedTransformer(limiters).description(""))->type_name("NAME")
-      ->default_str(std::string(cfd::limiter_name(o.resolved.limiter)));
+  cfd::add_limiter_option(app, o.resolved.limiter);
   app.add_option("--venkatakrishnan-k", o.resolved.venkatakrishnan_k, "K of Venkatakrishnan's threshold (K h)^3")
       ->check(CLI::PositiveNumber)->capture_default_str();
-  const std::map<std::string, cfd::WallGradientGhost> ghosts(std::begin(cfd::wall_gradient_ghost_names),
-                                                             std::end(cfd::wall_gradient_ghost_names));
-  app.add_option("--wall-ghost", o.resolved.wall_gradient_ghost, "slip-wall ghosts of the gradients: mirror or tangential (cfd/residual.hpp)")
-      ->transform(CLI::CheckedTransformer(ghosts).description(""))->type_name("NAME")
-      ->default_str(std::string(cfd::wall_gradient_ghost_name(o.resolved.wall_gradient_ghost)));
+  cfd::add_wall_ghost_option(app, o.resolved.wall_gradient_ghost);
   app.add_flag("--low-mach-fix,!--no-low-mach-fix", o.resolved.low_mach_fix,
                "Rieper's low-Mach correction of Roe's dissipation (cfd/roe.hpp), on or off")
       ->capture_default_str();
