@@ -13,9 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 
 namespace flight::rig {
@@ -103,10 +101,7 @@ long resume_checkpoint(resolved::ResolvedFlow& flow, const RigOptions& o, const 
   const std::string& path = o.checkpoint_path;
   nlohmann::json c;
   try {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    c = nlohmann::json::parse(text.str());
+    c = ConfigNode::load_file(path).json();  // a file that cannot be read or parsed: ConfigError naming it
     if (c.at("speed_rad_s").get<double>() != run.speed_rad_s || c.at("time_step_s").get<double>() != run.time_step_s ||
         c.at("ramp_steps").get<long>() != ramp_steps)
       throw ConfigError("--checkpoint " + path + ": a run at " + c.at("speed_rad_s").dump() + " rad/s, dt " +
