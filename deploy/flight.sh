@@ -10,6 +10,7 @@
 #                    [--max-restarts N] [--mesh-preset coarse|medium|paper] [--mesh-dir DIR]
 #                    [--spin-up S] [--inner-iterations N] [--max-rotor-angle DEG] [--pseudo-time rk|lusgs] [--snapshot-every STEPS]
 #                    [--rotor-plant FILE|bemt] [--no-compare] [--ranks N [--hostfile FILE]]
+#                    [--extra-observers N]
 #
 # --external-autopilot CMD flies with CMD (a shell command line) as the autopilot instead of
 # the built-in one: flight.sh starts it itself, with FLIGHT_DDS_DOMAIN, CYCLONEDDS_URI,
@@ -68,6 +69,13 @@
 # threads of each rank: 1 with N = the cores on a small machine). A rank that dies ends the fluid
 # like any dead role (--supervise restarts it, on N ranks again, from the newest checkpoint, which
 # resumes on any number of ranks).
+#
+# --extra-observers N: N more subscribers of your own (a live plot, a logger) of VehicleState,
+# RotorCommand and BodyLoads that join the domain before the flight and must see it from step 0.
+# The writers of those three topics then wait, before the first step, until the monitor, the
+# recorder and these N readers have matched them (up to --match-timeout). An observer that flight.sh does not count is not waited for: it receives
+# what the writers still hold when its discovery completes (their last 1000 steps), so on a
+# fast flight it can miss the first steps of a topic.
 #
 # Everything the flight writes goes to --out (default flights/<scenario>-<fidelity>):
 # history.csv, summary.json, flight.mcap (every message), report/ (figures and numbers from
@@ -148,6 +156,7 @@ mesh_preset=coarse
 mesh_dir=""
 fluid_flags=()
 snapshot_every=0
+extra_observers=0
 spin_up=""
 inner_iterations=""
 max_rotor_angle=""
@@ -192,6 +201,7 @@ while (($#)); do
     --ranks) ranks="$2"; shift 2 ;;
     --hostfile) hostfile="$2"; shift 2 ;;
     --snapshot-every) snapshot_every="$2"; shift 2 ;;
+    --extra-observers) extra_observers="$2"; shift 2 ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d'; exit 0 ;;
     *) echo "flight.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
@@ -226,6 +236,8 @@ for flag in step_timeout match_timeout; do
     || { echo "flight.sh: --${flag//_/-} must be a finite number of seconds above 0, got '$value'" >&2; exit 2; }
 done
 [[ "$checkpoint_every" =~ ^[0-9]+$ ]] || { echo "flight.sh: --checkpoint-every must be a number of steps, got '$checkpoint_every'" >&2; exit 2; }
+[[ "$extra_observers" =~ ^[0-9]+$ ]] || { echo "flight.sh: --extra-observers must be a number of subscribers, got '$extra_observers'" >&2; exit 2; }
+observers=$((2 + extra_observers))  # the monitor, the recorder and the user's own
 [[ "$max_restarts" =~ ^[0-9]+$ ]] || { echo "flight.sh: --max-restarts must be a number, got '$max_restarts'" >&2; exit 2; }
 [[ -n "$supervise" ]] || { [[ "$fidelity" == resolved ]] && supervise=1 || supervise=0; }
 if [[ $external == 1 && ( $resume == 1 || $supervise == 1 ) ]]; then
@@ -433,15 +445,15 @@ start_external_autopilot() {
 fly_once() {
   pid=()
   done_role=()
-  start dynamics services/dynamics/service/dynamics --observers 2 --stats "$out/dynamics_stats.json"
+  start dynamics services/dynamics/service/dynamics --observers "$observers" --status-observers 2 --stats "$out/dynamics_stats.json"
   if [[ $external == 0 ]]; then
-    start autopilot services/autopilot/service/autopilot --observers 2 --stats "$out/autopilot_stats.json"
+    start autopilot services/autopilot/service/autopilot --observers "$observers" --status-observers 2 --stats "$out/autopilot_stats.json"
     monitor_flags=()
   else
     start_external_autopilot
     monitor_flags=(--no-autopilot-status)
   fi
-  start fluid services/fluid/service/fluid --observers 2 --stats "$out/fluid_stats.json" "${fluid_flags[@]}"
+  start fluid services/fluid/service/fluid --observers "$observers" --status-observers 2 --stats "$out/fluid_stats.json" "${fluid_flags[@]}"
   # The monitor's progress line goes to the terminal (stderr); its summary to stdout.
   run_as monitor "$build/services/recorder/flight_monitor" --dds "${vendor[monitor]:-$vendor_all}" "${common[@]}" \
       "${checkpoint_flags[@]}" "${attempt_flags[@]}" --out "$out" "${progress[@]}" "${monitor_flags[@]}" \

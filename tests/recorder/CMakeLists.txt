@@ -34,13 +34,3 @@ foreach(vendor fastdds cyclone)
     ENVIRONMENT "FLIGHT_BUILD_DIR=${PROJECT_BINARY_DIR};SLOW_OBSERVER=$<TARGET_FILE:slow_observer>"
     TIMEOUT 300 SKIP_RETURN_CODE 77)
 endforeach()
-# DISABLED, and an open defect, not a fixed one (2026-12-22): on a quiet machine the Fast DDS slow
-# observer stops receiving hundreds of steps before the end (clean-clone CI runs: steps 0..5426
-# and 0..5518 of 6000, no gap, the tail missing; with the services' final acknowledgment wait
-# raised from 5 to 60 s it stalled at step 3596 for the observer's 20 s: the samples its full
-# cache refused are not sent again). It passed on a loaded machine, where the flight is slower.
-# ctest lists it as "Not Run (Disabled)"; run it by hand with
-# `bash tests/recorder/record_test.sh observer_stopped_or_slowed_loses_no_step fastdds`.
-# Branch observer (not merged) waited up to 30 s at the end and failed the flight on a loss; in
-# the clean-clone CI of 2026-12-22 05:11 the observer still ended at step 5613 of 6000.
-set_tests_properties(Recorder.observer_stopped_or_slowed_loses_no_step_fastdds PROPERTIES DISABLED TRUE)

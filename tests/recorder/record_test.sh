@@ -188,7 +188,12 @@ PY
     observer=$!
     pids+=("$observer")
     for _ in $(seq 100); do grep -q ready "$work/observer.txt" 2>/dev/null && break; sleep 0.05; done
-    fly "${flags[@]}" --out "$work/slow" > "$work/slow.out" 2> "$work/slow.err" &
+    # The observer is the flight's own third one: counted (--extra-observers 1), so the writers
+    # wait for it to match before step 0. An uncounted one receives only what the writers still
+    # hold when its discovery completes: on Fast DDS, where a participant is sometimes found a
+    # second late, it missed the first 275-575 BodyLoads of this fast flight (two runs in five),
+    # which an earlier version of this test, not checking the first step, took for a lost tail.
+    fly "${flags[@]}" --extra-observers 1 --out "$work/slow" > "$work/slow.out" 2> "$work/slow.err" &
     launcher=$!
     pids+=("$launcher")
     wait "$observer" || fail "the slow observer lost or repeated steps: $(cat "$work/observer.txt" "$work/observer.err")"

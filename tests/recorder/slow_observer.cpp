@@ -1,7 +1,8 @@
 // A slow observer for record_test.sh: joins a flight's domain before the flight, reads
 // VehicleState, RotorCommand and BodyLoads to the state marked last, sleeping DELAY_US after
 // each message of the steps FROM .. TO-1 (an observer whose application is slow while its DDS
-// threads keep up), and checks that each topic's steps come once each and in order. Prints
+// threads keep up), and checks that each topic's steps come once each and in order from step 0
+// (a topic whose first message is a later step lost its start: counted as a gap). Prints
 //   "first <step> last <step> steps <n> gaps <g>"
 // (exit 0 when no step was missing or repeated, 1 otherwise).
 #include "bus/bus.hpp"
@@ -27,9 +28,13 @@ class Follower {
       if (auto m = reader_.take()) {
         if constexpr (requires { m->last; })
           if (last) *last = m->last;
-        if (have_ && m->step != previous_ + 1) {
-          std::fprintf(stderr, "slow_observer: %s: step %llu after %llu\n", std::string(TopicTraits<T>::topic_name).c_str(),
-                       static_cast<unsigned long long>(m->step), static_cast<unsigned long long>(previous_));
+        if (have_ ? m->step != previous_ + 1 : m->step != 0) {
+          if (have_)
+            std::fprintf(stderr, "slow_observer: %s: step %llu after %llu\n", std::string(TopicTraits<T>::topic_name).c_str(),
+                         static_cast<unsigned long long>(m->step), static_cast<unsigned long long>(previous_));
+          else
+            std::fprintf(stderr, "slow_observer: %s: the first message is step %llu, not 0\n",
+                         std::string(TopicTraits<T>::topic_name).c_str(), static_cast<unsigned long long>(m->step));
           ++gaps;
         }
         previous_ = step = m->step;

@@ -105,6 +105,7 @@ case "$1" in
     autopilot_file_with "$work/rolled_over.json" roll_rate kp -1e300
     n=0
     for args in "--end-time nan" "--end-time -5" "--end-time 1e7" "--step-timeout inf" \
+                "--extra-observers two" \
                 "--scenario $work/long.json" "--autopilot-config $work/rolled_over.json"; do
       n=$((n + 1))
       rc=0

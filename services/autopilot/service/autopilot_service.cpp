@@ -44,7 +44,7 @@ std::uint64_t run(const service::ServiceOptions& o, bus::Participant& participan
   bus::StepWriter<msg::AutopilotStatus> status_out(participant, "autopilot", o.timeouts);
   bus::wait_for_matches(
       {{[&] { return command_out.matched_readers(); }, 1 + o.observers, "RotorCommand readers (fluid)"},
-       {[&] { return status_out.matched_readers(); }, o.observers, "AutopilotStatus readers (observers)"},
+       {[&] { return status_out.matched_readers(); }, o.status_observer_count(), "AutopilotStatus readers (observers)"},
        {[&] { return state_in.matched_writers(); }, 1, "VehicleState writer (dynamics)"}},
       o.timeouts.match, "autopilot");
 

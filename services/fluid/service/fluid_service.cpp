@@ -256,7 +256,7 @@ std::uint64_t run(const service::ServiceOptions& o, bus::Participant& participan
   bus::StepWriter<msg::FluidStatus> status_out(participant, "fluid", o.timeouts);
   bus::wait_for_matches(
       {{[&] { return loads_out.matched_readers(); }, 1 + o.observers, "BodyLoads readers (dynamics)"},
-       {[&] { return status_out.matched_readers(); }, o.observers, "FluidStatus readers (observers)"},
+       {[&] { return status_out.matched_readers(); }, o.status_observer_count(), "FluidStatus readers (observers)"},
        {[&] { return state_in.matched_writers(); }, 1, "VehicleState writer (dynamics)"},
        {[&] { return command_in.matched_writers(); }, 1, "RotorCommand writer (autopilot)"}},
       o.timeouts.match, "fluid");

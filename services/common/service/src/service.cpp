@@ -128,9 +128,14 @@ void add_service_flags(CLI::App& app, ServiceOptions& o) {
   app.add_option("--end-time", o.end_time_s, "end time [s], overriding the scenario's (at most 3600 s, as a scenario)")
       ->check(seconds_at_most(longest_flight_s));
   app.add_option("--observers", o.observers,
-                 "extra subscribers (recorder, monitor) that must be matched before the first step")
+                 "extra subscribers of the per-step topics (monitor, recorder, a user's own) that must be matched "
+                 "before the first step")
       ->check(CLI::Range(0, 16))
       ->capture_default_str();
+  app.add_option("--status-observers", o.status_observers,
+                 "subscribers of the status topics (AutopilotStatus, FluidStatus) that must be matched before the "
+                 "first step (default: --observers)")
+      ->check(CLI::Range(0, 16));
   app.add_option_function<double>(
          "--match-timeout",
          [&o](double s) { o.timeouts.match = std::chrono::milliseconds(static_cast<long>(s * 1000)); },

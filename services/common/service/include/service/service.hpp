@@ -28,7 +28,9 @@ struct ServiceOptions {
   std::string rotor_plant_path;    // rig K_T, K_A, hover speed (flight/rotor_plant.hpp); "" = bemt's
   std::string fidelity = "bemt";
   double end_time_s = -1.0;        // [s] overrides the scenario's end time when >= 0
-  int observers = 0;               // extra subscribers (the recorder) every writer waits for
+  int observers = 0;               // extra subscribers of the step topics every writer waits for
+  int status_observers = -1;       // subscribers of the status topics; -1: as many as observers
+  int status_observer_count() const { return status_observers < 0 ? observers : status_observers; }
   bus::RoleTimeouts timeouts;
   std::string stats_path;          // where to write this service's statistics JSON ("" = none)
   CheckpointOptions checkpoint;    // service/checkpoint.hpp
