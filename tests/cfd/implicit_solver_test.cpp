@@ -5,6 +5,7 @@
 #include "cfd/gmsh_reader.hpp"
 #include "cfd/mesh_builder.hpp"
 #include "cfd/solver.hpp"
+#include "test_support/box_mesh.hpp"
 
 #include <gtest/gtest.h>
 
@@ -75,6 +76,48 @@ TEST(ImplicitSolver, SteadySphereConvergesTwoOrdersAtCfl100ToTheExplicitAnswer) 
       EXPECT_NEAR(a[band], b[band], 0.02 * dynamic_pressure) << "band " << band;
     }
   }
+}
+
+// Where the residual lives (Solver::residual_shares, printed by fluid_rig --log-steps). Air at
+// rest in a closed box is an exact steady solution (R = 0 in every cell); a pressure bump in one
+// cell makes a residual only where the second-order stencil reaches it: the cell, its face
+// neighbours and theirs, two layers. Bumped in the middle of an 8^3 box those cells are three
+// layers from every wall, so the whole residual is interior; bumped in a cell on a wall, wall
+// cells carry a share and the shares still add up to one.
+TEST(ImplicitSolver, ResidualSharesSayWhichCellsHoldTheResidual) {
+  const Mesh mesh = build_mesh(box_hexahedra(8, 8, 8, Vec3(0, 0, 0), Vec3(1, 1, 1)));
+  const Primitive rest{1.0, 0.0, 0.0, 0.0, 1.0 / heat_capacity_ratio};
+  auto shares_with_bump_at = [&](const Vec3& where, PseudoTimeSolver pseudo) {
+    SolverConfig config;
+    config.time_mode = TimeMode::steady;
+    config.pseudo_time_solver = pseudo;
+    Solver solver(mesh, config);
+    solver.set_free_stream(rest);
+    solver.set_state([&](const Vec3& x) {
+      Primitive w = rest;
+      if ((x - where).norm() < 0.01) w[4] *= 1.01;
+      return w;
+    });
+    EXPECT_FALSE(solver.residual_shares()) << "no shares before any iteration";
+    solver.iterate_steady(0, 1e-2);  // one residual evaluation, no update
+    return solver.residual_shares();
+  };
+  const double centre = 4.5 / 8.0, wall_cell = 0.5 / 8.0;
+  const auto inside = shares_with_bump_at(Vec3(centre, centre, centre), PseudoTimeSolver::lusgs);
+  ASSERT_TRUE(inside);
+  ASSERT_EQ(inside->zone.size(), 1u);
+  EXPECT_DOUBLE_EQ(inside->zone[0], 1.0);
+  EXPECT_DOUBLE_EQ(inside->interior, 1.0);
+  EXPECT_EQ(inside->wall, 0.0);
+  EXPECT_EQ(inside->far_field, 0.0);
+  EXPECT_EQ(inside->interface, 0.0);
+  const auto at_wall = shares_with_bump_at(Vec3(wall_cell, centre, centre), PseudoTimeSolver::lusgs);
+  ASSERT_TRUE(at_wall);
+  EXPECT_GT(at_wall->wall, 0.1);
+  EXPECT_GT(at_wall->interior, 0.0);
+  EXPECT_NEAR(at_wall->wall + at_wall->interior + at_wall->far_field + at_wall->interface, 1.0, 1e-12);
+  // The two-stage march keeps no per-cell residual: no shares.
+  EXPECT_FALSE(shares_with_bump_at(Vec3(centre, centre, centre), PseudoTimeSolver::runge_kutta));
 }
 
 }  // namespace

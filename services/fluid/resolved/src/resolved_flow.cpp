@@ -378,9 +378,26 @@ void ResolvedFlow::log_step(const fluid::AeroLoads& l) const {
   double thrust = 0.0;
   for (const double x : l.rotor_thrust_N) thrust += x;
   std::fprintf(stderr, "fluid: step %ld t %.4f s: %d sub-steps, %d inner iterations%s, residual %.3e -> %.3e (drop %.2e), "
-               "lift %.1f N, rotor thrust %.1f N\n", steps_, time_s(), last_.sub_steps, last_.inner_iterations,
+               "lift %.1f N, rotor thrust %.1f N%s\n", steps_, time_s(), last_.sub_steps, last_.inner_iterations,
                last_.hit_cap ? " (cap)" : "", last_.residual_initial, last_.residual_final, last_.drop(), l.force_world.y(),
-               thrust);
+               thrust, residual_shares_text().c_str());
+}
+
+// Where the last sub-step's residual lives, for the step's log line (LU-SGS on one rank):
+// "; residual in rotor_0 99.6 %, fuselage_zone 0.4 %; wall cells 68.1 %, interface 0.9 %, ...".
+std::string ResolvedFlow::residual_shares_text() const {
+  const auto shares = parts_->solver.residual_shares();
+  if (!shares) return "";
+  const cfd::Mesh& mesh = parts_->sliding.mesh();
+  std::string text = "; residual in";
+  char buffer[96];
+  for (std::size_t z = 0; z < shares->zone.size(); ++z) {
+    std::snprintf(buffer, sizeof buffer, "%s %s %.1f %%", z ? "," : "", mesh.zones[z].name.c_str(), 100.0 * shares->zone[z]);
+    text += buffer;
+  }
+  std::snprintf(buffer, sizeof buffer, "; wall cells %.1f %%, interface %.1f %%, far field %.1f %%, interior %.1f %%",
+                100.0 * shares->wall, 100.0 * shares->interface, 100.0 * shares->far_field, 100.0 * shares->interior);
+  return text + buffer;
 }
 
 WallLoads ResolvedFlow::loads(const Eigen::Quaterniond& orientation) const {

@@ -8,7 +8,9 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -382,6 +384,7 @@ void Solver::update_implicit_cell(Index c) {
 
 IterationReport Solver::pseudo_time_march(const BackwardDifference& bdf, int min_iterations, int max_iterations,
                                           double residual_drop) {
+  implicit_rhs_current_ = config_.pseudo_time_solver == PseudoTimeSolver::lusgs;
   if (config_.pseudo_time_solver == PseudoTimeSolver::lusgs)
     return implicit_march(bdf, min_iterations, max_iterations, residual_drop);
   IterationReport report;
@@ -420,6 +423,41 @@ IterationReport Solver::implicit_march(const BackwardDifference& bdf, int min_it
     implicit_update();
     report.iterations = iteration;
   }
+}
+
+std::optional<Solver::ResidualShares> Solver::residual_shares() const {
+  if (part_ || !implicit_rhs_current_) return std::nullopt;
+  enum Contact : std::uint8_t { interior, far_field, interface, wall };  // ascending priority
+  std::vector<std::uint8_t> contact(static_cast<std::size_t>(mesh_.cell_count()), interior);
+  for (const Patch& patch : mesh_.patches) {
+    const Contact kind = patch.kind == BoundaryKind::slip_wall   ? wall
+                         : patch.kind == BoundaryKind::interface ? interface
+                                                                 : far_field;
+    for (Index f = patch.first_face; f < patch.first_face + patch.face_count; ++f) {
+      std::uint8_t& c = contact[static_cast<std::size_t>(mesh_.face_owner[f])];
+      c = std::max<std::uint8_t>(c, kind);
+    }
+  }
+  ResidualShares shares;
+  shares.zone.assign(mesh_.zones.size(), 0.0);
+  std::array<double, 4> by_contact{};
+  double total = 0.0;
+  for (std::size_t z = 0; z < mesh_.zones.size(); ++z) {
+    const Zone& zone = mesh_.zones[z];
+    for (Index c = zone.first_cell; c < zone.first_cell + zone.cell_count; ++c) {
+      const double r = implicit_rhs_[c][0] * inverse_volume_[c];  // -R*_rho
+      shares.zone[z] += r * r;
+      by_contact[contact[static_cast<std::size_t>(c)]] += r * r;
+      total += r * r;
+    }
+  }
+  if (!(total > 0.0)) return std::nullopt;
+  for (double& share : shares.zone) share /= total;
+  shares.interior = by_contact[interior] / total;
+  shares.far_field = by_contact[far_field] / total;
+  shares.interface = by_contact[interface] / total;
+  shares.wall = by_contact[wall] / total;
+  return shares;
 }
 
 IterationReport Solver::step(double dt) {

@@ -144,6 +144,7 @@ class ResolvedFlow {
   // What a spin-up progress line says beside the step count.
   std::string spin_up_detail(double speed_rad_s, double lift_N) const;
   void log_step(const fluid::AeroLoads& loads) const;
+  std::string residual_shares_text() const;
 
   std::unique_ptr<Parts> parts_;
   ResolvedOptions options_;

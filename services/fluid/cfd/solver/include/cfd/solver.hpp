@@ -160,6 +160,17 @@ class Solver {
   // Flux of each overlap piece of the last residual evaluation (out of cell_a), for tests.
   const std::vector<Conserved>& piece_fluxes() const { return motion_->pieces().flux; }
 
+  // Where the last LU-SGS residual lives: the shares of the sum over cells of the squared
+  // density residual (the RMS's square, before the mean) by zone (mesh zone order) and by the
+  // boundaries a cell touches (a wall first, then an interface, then a far field; the rest are
+  // interior). A diagnostic of the inner iterations (fluid_rig --log-steps); none on a
+  // decomposed solver, before the first LU-SGS iteration, or after a two-stage march.
+  struct ResidualShares {
+    std::vector<double> zone;
+    double wall = 0.0, interface = 0.0, far_field = 0.0, interior = 0.0;
+  };
+  std::optional<ResidualShares> residual_shares() const;
+
   // One physical step of dual time stepping (TimeMode::dual_time_bdf2).
   IterationReport step(double dt);
   // Pseudo-time iterations without a physical term (TimeMode::steady), until the density
@@ -271,6 +282,7 @@ class Solver {
   std::vector<double> face_wave_area_;
   std::vector<double> dtau_;
   std::vector<Conserved> implicit_rhs_, implicit_dq_;  // LU-SGS only
+  bool implicit_rhs_current_ = false;  // implicit_rhs_ is the last march's final residual
   std::vector<double> implicit_diagonal_;
   std::vector<double> block_sum_;
   double global_dtau_ = 0.0;
