@@ -147,8 +147,19 @@ case "$1" in
         service[$role.$signal]=$!
       done
     done
-    sleep 0.5
-    for case in "${!service[@]}"; do kill -"${case#*.}" "${service[$case]}"; done
+    # Signal each once it has its handler (the caught-signals mask in /proc): a background
+    # process of this shell starts with SIGINT ignored, so a SIGINT sent before the service
+    # installed its handler was lost, and the fluid, which takes about 0.5 s to get there on a
+    # loaded machine, then waited out its match timeout (a fixed 0.5 s sleep here did that).
+    for case in "${!service[@]}"; do
+      pid=${service[$case]} number=$(kill -l "${case#*.}")
+      for _ in $(seq 3000); do
+        mask=$(awk '/^SigCgt:/ {print $2}' "/proc/$pid/status" 2>/dev/null)
+        [[ -n "$mask" ]] && (( (16#$mask >> (number - 1)) & 1 )) && break
+        sleep 0.01
+      done
+      kill -"${case#*.}" "$pid"
+    done
     for case in "${!service[@]}"; do
       role=${case%.*} signal=${case#*.} said="$work/said_${case%.*}_${case#*.}"
       rc=0; wait "${service[$case]}" || rc=$?
