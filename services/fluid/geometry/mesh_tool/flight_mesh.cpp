@@ -49,7 +49,8 @@ struct Options {
   bool check = false;
   bool progress = true;  // progress per zone on stderr (flight/progress.hpp)
   // Overrides of the preset's sizes [m] (0: keep the preset's), for mesh studies.
-  cfd::MeshSizes size_overrides{0, 0, 0, 0, 0};
+  cfd::MeshSizes size_overrides{0, 0, 0, 0, 0, 0};
+  std::optional<double> blade_edge_m;  // [m] override of sizes.blade_edge_m (0: off)
 };
 
 void apply_overrides(const cfd::MeshSizes& o, cfd::MeshSizes& sizes) {
@@ -247,13 +248,18 @@ int run(const Options& o) {
       flight::load_vehicle(o.vehicle_path, flight::RotorCountRule::one_to_eight);
   cfd::MeshPreset preset = cfd::mesh_preset(o.preset);
   apply_overrides(o.size_overrides, preset.sizes);
+  if (o.blade_edge_m) preset.sizes.blade_edge_m = *o.blade_edge_m;
+  if (const std::string problem = cfd::blade_edge_size_problem(preset.sizes); !problem.empty())
+    throw std::invalid_argument("--blade-edge-size: " + problem);
   std::vector<std::string> zones = o.zones.empty() ? cfd::zone_names(vehicle) : o.zones;
   cfd::rotor_zones(vehicle, preset.geometry);  // refuses overlapping zones before any meshing
   std::filesystem::create_directories(o.output_dir);
   std::cout << "flight_mesh: " << vehicle.name << " (" << o.vehicle_path << "), preset "
             << preset.name << " (sizes [m]: blades " << preset.sizes.blade_m << ", hubs "
             << preset.sizes.hub_m << ", interfaces " << preset.sizes.rotor_zone_m << ", fuselage "
-            << preset.sizes.fuselage_m << ", far field " << preset.sizes.farfield_m << ")"
+            << preset.sizes.fuselage_m << ", far field " << preset.sizes.farfield_m
+            << (preset.sizes.blade_edge_m > 0 ? ", blade edges " + std::to_string(preset.sizes.blade_edge_m) : "")
+            << ")"
             << ", " << zones.size() << " zones, " << o.jobs << " at a time, into " << o.output_dir
             << "/\n"
             << std::left << std::setw(16) << "zone" << std::right << std::setw(10) << "tets"
@@ -312,6 +318,9 @@ int main(int argc, char** argv) {
   app.add_flag("--check", o.check, "read every zone back into a cfd::Mesh and list its patches");
   app.add_option("--blade-size", o.size_overrides.blade_m,
                  "override: element size on the blades [m]");
+  app.add_option("--blade-edge-size", o.blade_edge_m,
+                 "override: element size at the blades' leading and trailing edges [m], growing "
+                 "to the blade size away from them (0: none, the presets' default)");
   app.add_option("--hub-size", o.size_overrides.hub_m, "override: element size on the hubs [m]");
   app.add_option("--interface-size", o.size_overrides.rotor_zone_m,
                  "override: element size on the rotor zone boundaries [m]");

@@ -4,9 +4,19 @@
 
 #include "preset_json.hpp"
 
+#include <sstream>
 #include <stdexcept>
 
 namespace cfd {
+
+std::string blade_edge_size_problem(const MeshSizes& sizes) {
+  const double edge_m = sizes.blade_edge_m;
+  if (edge_m == 0.0 || (edge_m >= 1e-4 && edge_m <= sizes.blade_m)) return "";
+  std::ostringstream problem;
+  problem << "expected 0 (no refinement at the blade edges) or a size in [0.0001, " << sizes.blade_m
+          << "] m (at most the blade size blade_m), found " << edge_m;
+  return problem.str();
+}
 
 GeometryOptions read_geometry_options(flight::ConfigNode g) {
   GeometryOptions o;
@@ -26,6 +36,9 @@ MeshSizes read_mesh_sizes(flight::ConfigNode s) {
   z.rotor_zone_m = s.number("rotor_zone_m", 1e-4, 10.0, "m");
   z.fuselage_m = s.number("fuselage_m", 1e-4, 10.0, "m");
   z.farfield_m = s.number("farfield_m", 1e-4, 1000.0, "m");
+  z.blade_edge_m = s.number_or("blade_edge_m", 0.0, 0.0, 10.0, "m");
+  if (const std::string problem = blade_edge_size_problem(z); !problem.empty())
+    s.fail("blade_edge_m", problem);
   s.finish();
   return z;
 }
@@ -38,7 +51,7 @@ nlohmann::json to_json(const GeometryOptions& o) {
 
 nlohmann::json to_json(const MeshSizes& z) {
   return {{"blade_m", z.blade_m}, {"hub_m", z.hub_m}, {"rotor_zone_m", z.rotor_zone_m},
-          {"fuselage_m", z.fuselage_m}, {"farfield_m", z.farfield_m}};
+          {"fuselage_m", z.fuselage_m}, {"farfield_m", z.farfield_m}, {"blade_edge_m", z.blade_edge_m}};
 }
 
 std::string mesh_presets_file() { return FLUID_MESH_PRESETS_FILE; }

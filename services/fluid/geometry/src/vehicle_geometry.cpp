@@ -16,6 +16,7 @@
 #include <functional>
 #include <map>
 #include <numbers>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -465,6 +466,100 @@ double patch_size(const ZonePatch& patch, const MeshSizes& sizes) {
   return sizes.rotor_zone_m;
 }
 
+// --- Refinement at the blades' edges (MeshSizes::blade_edge_m) ------------------------------
+
+// The blades' surfaces, their boundary curves, and of those the leading and trailing edges: the
+// curves that run along the span, from the hub to the tip (their ends' distances from the axis
+// differ by more than half the blade's span; the root and tip section curves keep one radius).
+struct BladeEdges {
+  std::vector<int> edges, surfaces, curves;
+};
+
+BladeEdges blade_edges(const SurfacesByName& by_name, const RotorZone& zone, double span_m) {
+  BladeEdges b;
+  std::set<int> curves, edges;
+  for (const auto& [name, entry] : by_name) {
+    if (entry.patch.role != PatchRole::blades) continue;
+    DimTags faces, boundary;
+    for (const int s : entry.surfaces) faces.emplace_back(2, s);
+    b.surfaces.insert(b.surfaces.end(), entry.surfaces.begin(), entry.surfaces.end());
+    gmsh::model::getBoundary(faces, boundary, /*combined=*/false, /*oriented=*/false);
+    for (const auto& [dim, signed_tag] : boundary) {
+      const int curve = std::abs(signed_tag);
+      curves.insert(curve);
+      DimTags ends;
+      gmsh::model::getBoundary({{1, curve}}, ends, false, false);
+      if (ends.size() != 2) continue;  // a closed curve runs round, not along the span
+      std::vector<double> radial;
+      for (const auto& [end_dim, end_tag] : ends) {
+        std::vector<double> xyz;
+        gmsh::model::getValue(0, std::abs(end_tag), {}, xyz);
+        radial.push_back(in_zone_coordinates({xyz[0], xyz[1], xyz[2]}, zone).radial);
+      }
+      if (std::abs(radial[0] - radial[1]) > 0.5 * span_m) edges.insert(curve);
+    }
+  }
+  b.edges.assign(edges.begin(), edges.end());
+  b.curves.assign(curves.begin(), curves.end());
+  return b;
+}
+
+std::vector<double> as_numbers(const std::vector<int>& tags) { return {tags.begin(), tags.end()}; }
+
+// Sizes on the blades' surfaces: edge_m within edge_m of a leading or trailing edge, growing
+// linearly to blade_m at 2 (blade_m - edge_m) farther (a grading of 0.5), blade_m beyond. A Gmsh
+// Distance field to the edge curves (measured to sample points a quarter of edge_m apart)
+// through a Threshold, restricted to the blade surfaces and their curves, as the background
+// field. Why a field: the loft's only model points are the sections' ends at root and tip, so
+// sizes at points would spread over the whole blade by interpolation, and Gmsh's curvature
+// sizing (MeshSizeFromCurvature) is global, it would refine the hub column and the interfaces
+// too. Why restricted: unrestricted, the field also fills a tube of small cells round every edge
+// in the volume (the coarse isolated rotor zone: 18,180 cells, 75,273 with 0.006 m edges).
+void set_blade_edge_field(const BladeEdges& blades, double edge_m, double blade_m) {
+  if (blades.edges.empty())
+    throw GmshError("blade_edge_m: found no leading or trailing edge curves on the blades");
+  double longest_m = 0.0;
+  for (const int c : blades.edges) {
+    double length_m = 0.0;
+    gmsh::model::occ::getMass(1, c, length_m);
+    longest_m = std::max(longest_m, length_m);
+  }
+  namespace field = gmsh::model::mesh::field;
+  const int distance = field::add("Distance");
+  field::setNumbers(distance, "CurvesList", as_numbers(blades.edges));
+  field::setNumber(distance, "NumPointsPerCurve", std::ceil(longest_m / (0.25 * edge_m)) + 1);
+  const int threshold = field::add("Threshold");
+  field::setNumber(threshold, "InField", distance);
+  field::setNumber(threshold, "SizeMin", edge_m);
+  field::setNumber(threshold, "SizeMax", blade_m);
+  field::setNumber(threshold, "DistMin", edge_m);
+  field::setNumber(threshold, "DistMax", edge_m + 2.0 * (blade_m - edge_m));
+  const int restrict = field::add("Restrict");
+  field::setNumber(restrict, "InField", threshold);
+  field::setNumbers(restrict, "SurfacesList", as_numbers(blades.surfaces));
+  field::setNumbers(restrict, "CurvesList", as_numbers(blades.curves));
+  field::setAsBackgroundMesh(restrict);
+}
+
+// The surface mesh with the blades sized by set_blade_edge_field. Gmsh sizes a surface's
+// interior by the smaller of the field and its boundary nodes' sizes interpolated across it
+// (Mesh.MeshSizeExtendFromBoundary); a blade side is bounded by both edges, so that
+// interpolation would carry edge_m over the whole chord (in one pass the coarse isolated rotor
+// zone's blades came out at 0.006 m all over: 62,846 cells). Hence two passes: every surface as
+// without the option (the blades' curves already sized by the field), then the blades again
+// from the field alone (34,808 cells). The volume then grows from the surface mesh as before.
+void generate_surfaces_with_refined_blade_edges(const BladeEdges& blades) {
+  gmsh::model::mesh::generate(2);
+  DimTags blade_surfaces;
+  for (const int s : blades.surfaces) blade_surfaces.emplace_back(2, s);
+  gmsh::model::mesh::clear(blade_surfaces);
+  gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
+  gmsh::option::setNumber("Mesh.MeshOnlyEmpty", 1);
+  gmsh::model::mesh::generate(2);
+  gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 1);
+  gmsh::option::setNumber("Mesh.MeshOnlyEmpty", 0);
+}
+
 // Elements of one Gmsh type in the whole model (4: 4-node tetrahedron, 2: 3-node triangle).
 long long element_count(int gmsh_element_type) {
   std::vector<std::size_t> tags, nodes;
@@ -473,9 +568,11 @@ long long element_count(int gmsh_element_type) {
 }
 
 // Names the volume and its faces, sizes, meshes and writes the current model.
+// blades: where sizes.blade_edge_m refines (nothing in the fuselage zone).
 void mesh_and_write(int volume, const std::string& zone,
                     const SurfacesByName& by_name, const MeshSizes& sizes,
-                    const std::string& msh_path, ZoneMeshReport& report) {
+                    const BladeEdges& blades, const std::string& msh_path,
+                    ZoneMeshReport& report) {
   const int group = gmsh::model::addPhysicalGroup(3, {volume});
   gmsh::model::setPhysicalName(3, group, zone);
   add_physical_surfaces(by_name);
@@ -484,8 +581,11 @@ void mesh_and_write(int volume, const std::string& zone,
   gmsh::option::setNumber("Mesh.MeshSizeMax", largest);
   gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
   set_sizes(by_name, [&](const ZonePatch& patch) { return patch_size(patch, sizes); });
+  const bool refine_edges = sizes.blade_edge_m > 0.0 && !blades.surfaces.empty();
+  if (refine_edges) set_blade_edge_field(blades, sizes.blade_edge_m, sizes.blade_m);
   const auto start = std::chrono::steady_clock::now();
   try {
+    if (refine_edges) generate_surfaces_with_refined_blade_edges(blades);
     gmsh::model::mesh::generate(3);
   } catch (...) {
     throw GmshError(zone + ": Gmsh failed to generate the 3D mesh");
@@ -773,6 +873,8 @@ ZoneMeshReport mesh_zone(const Vehicle& vehicle, const MeshPreset& preset, const
     throw std::invalid_argument(vehicle.source_file + ": no zone \"" + zone +
                                 "\" (the zones are fuselage_zone and rotor_0 .. rotor_" +
                                 std::to_string(vehicle.rotors.size() - 1) + ")");
+  if (const std::string problem = blade_edge_size_problem(preset.sizes); !problem.empty())
+    throw std::invalid_argument("blade_edge_m: " + problem);
   const auto zones = rotor_zones(vehicle, preset.geometry);
   ZoneMeshReport report;
   report.zone = zone;
@@ -780,6 +882,7 @@ ZoneMeshReport mesh_zone(const Vehicle& vehicle, const MeshPreset& preset, const
   const GmshSession session({}, "vehicle");
   const auto start = std::chrono::steady_clock::now();
   SurfacesByName by_name;
+  BladeEdges blades;
   int volume = -1;
   if (found == names.begin()) {
     volume = build_fuselage_zone(vehicle, zones, preset.geometry);
@@ -794,9 +897,13 @@ ZoneMeshReport mesh_zone(const Vehicle& vehicle, const MeshPreset& preset, const
     const double hub_radius_m = vehicle.propeller_of(vehicle.rotors[rotor]).hub_radius_m;
     for (const int s : boundary_surfaces(volume))
       add_surface(by_name, rotor_zone_patch(s, rotor, zones[rotor], hub_radius_m), s);
+    if (preset.sizes.blade_edge_m > 0.0) {
+      const Propeller& propeller = vehicle.propeller_of(vehicle.rotors[rotor]);
+      blades = blade_edges(by_name, zones[rotor], propeller.radius_m - hub_radius_m);
+    }
   }
   report.geometry_seconds = seconds_since(start);
-  mesh_and_write(volume, zone, by_name, preset.sizes, msh_path, report);
+  mesh_and_write(volume, zone, by_name, preset.sizes, blades, msh_path, report);
   return report;
 }
 

@@ -18,7 +18,14 @@ struct MeshSizes {
   double rotor_zone_m = 0.14;  // [m] on the rotor zone boundaries (the interfaces)
   double fuselage_m = 0.2;     // [m] on the fuselage
   double farfield_m = 6.0;     // [m] on the far-field sphere
+  // [m] element size at the blades' leading and trailing edges, growing to blade_m within
+  // about 2 (blade_m - blade_edge_m) of them (vehicle_geometry.cpp, blade_edge_field); 0: off,
+  // blade_m everywhere on the blades (every preset's default). Else in [1e-4, blade_m].
+  double blade_edge_m = 0.0;
 };
+
+// What is wrong with sizes.blade_edge_m (0, or in [1e-4, blade_m] m), or "" when nothing is.
+std::string blade_edge_size_problem(const MeshSizes& sizes);
 
 struct GeometryOptions {
   double zone_radius_factor = 75.0 / 70.0;   // [-] rotor zone radius / propeller radius
