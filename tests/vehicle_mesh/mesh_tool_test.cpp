@@ -72,6 +72,18 @@ TEST(MeshTool, RefusesAnUnknownPreset) {
   EXPECT_NE(run.output.find("coarse, medium, paper"), std::string::npos) << run.output;
 }
 
+TEST(MeshTool, RefusesABladeEdgeSizeAboveTheBladeSizeNamingTheOption) {
+  const fs::path dir = scratch_dir("flight_mesh_edge");
+  const ToolRun run = run_tool(std::string("--vehicle ") + FLIGHT_SOURCE_DIR
+                               "/vehicles/isolated_rotor.json --blade-size 0.01 --blade-edge-size 0.012 --output " +
+                               (dir / "out").string());
+  EXPECT_EQ(run.status, 2) << run.output;
+  EXPECT_NE(run.output.find("--blade-edge-size"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("0.01"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(dir / "out" / "rotor_0.msh"));
+  fs::remove_all(dir);
+}
+
 // Reads "<zone> <tetrahedra> ..." lines of mesh_report.txt.
 std::map<std::string, long long> report_cells(const fs::path& report) {
   std::map<std::string, long long> cells;

@@ -151,8 +151,41 @@ TEST(MeshPresets, TheCoarsePresetOfThePresetsFileIsTheDefaultGeometryAndSizes) {
   EXPECT_EQ(coarse.sizes.rotor_zone_m, s.rotor_zone_m);
   EXPECT_EQ(coarse.sizes.fuselage_m, s.fuselage_m);
   EXPECT_EQ(coarse.sizes.farfield_m, s.farfield_m);
+  EXPECT_EQ(coarse.sizes.blade_edge_m, 0.0);  // no refinement at the blade edges unless asked
+  EXPECT_EQ(s.blade_edge_m, 0.0);
   EXPECT_EQ(mesh_preset_names(), (std::vector<std::string>{"coarse", "medium", "paper"}));
   EXPECT_THROW(mesh_preset("fine"), std::invalid_argument);
+}
+
+// sizes.blade_edge_m in a presets file: absent is 0 (off), a size up to blade_m is taken, one
+// above blade_m or negative is refused naming the file and the key.
+TEST(MeshPresets, BladeEdgeSizeIsOptionalAndRefusedAboveTheBladeSizeNamingFileAndKey) {
+  const auto presets_with = [](const std::string& name, const std::string& edge_entry) {
+    const std::string path = temporary(name);
+    std::ofstream(path) << R"({"presets": {"p": {"geometry": {"zone_radius_factor": 1.07, "zone_height_m": 0.3,
+        "farfield_diameter_per_length": 30, "section_points_per_side": 12, "span_stations": 6},
+        "sizes": {"blade_m": 0.015, "hub_m": 0.03, "rotor_zone_m": 0.14, "fuselage_m": 0.2,
+        "farfield_m": 6.0)" + edge_entry + "}}}}";
+    return path;
+  };
+  const std::string absent = presets_with("edge_absent.json", "");
+  EXPECT_EQ(load_mesh_presets(absent).front().sizes.blade_edge_m, 0.0);
+  const std::string taken = presets_with("edge_taken.json", R"(, "blade_edge_m": 0.005)");
+  EXPECT_EQ(load_mesh_presets(taken).front().sizes.blade_edge_m, 0.005);
+  for (const std::string bad : {"0.02", "-0.004", "0.00005"}) {
+    const std::string path = presets_with("edge_bad.json", R"(, "blade_edge_m": )" + bad);
+    try {
+      load_mesh_presets(path);
+      ADD_FAILURE() << "blade_edge_m " << bad << " was accepted";
+    } catch (const flight::ConfigError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(path), std::string::npos) << what;
+      EXPECT_NE(what.find("blade_edge_m"), std::string::npos) << what;
+    }
+    std::filesystem::remove(path);
+  }
+  std::filesystem::remove(absent);
+  std::filesystem::remove(taken);
 }
 
 }  // namespace

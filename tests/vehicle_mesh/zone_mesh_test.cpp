@@ -205,6 +205,91 @@ TEST(IsolatedRotorZone, BladesFaceTheirMotionWithTheLeadingEdgeUpAtTheFilePitch)
   EXPECT_GT(mean_z, 0.0);  // most of the chord lies behind the quarter-chord pitch axis
 }
 
+// Triangle size as the edge of the equilateral triangle of the same area [m].
+double equilateral_edge_m(const Eigen::Vector3d& area_vector) {
+  return std::sqrt(4.0 * area_vector.norm() / std::sqrt(3.0));
+}
+
+// sizes.blade_edge_m refines the blades at the leading and trailing edges and nowhere else.
+// The edges' positions come from the section's own definition, not from the mesh: blade 0 of
+// the isolated rotor lies along +x and moves towards -z, chord c and pitch theta about the
+// quarter chord, so at radius r its leading edge is at (y, z) = (0.25 c sin theta,
+// -0.25 c cos theta) and its trailing edge at (-0.75 c sin theta, 0.75 c cos theta).
+// Without the option every blade triangle is about 0.015 m (smallest 0.0072 m, 2026-12-22).
+TEST(IsolatedRotorZone, BladeEdgeSizeRefinesOnlyTheLeadingAndTrailingEdgesAndKeepsTheMeshValid) {
+  const flight::Vehicle vehicle = any_rotor_count(isolated_rotor_path);
+  cfd::MeshPreset preset = cfd::mesh_preset("coarse");
+  const double edge_m = 0.006, blade_m = preset.sizes.blade_m;
+  preset.sizes.blade_edge_m = edge_m;
+  const std::string path = scratch_msh("rotor_0_edges");
+  cfd::mesh_zone(vehicle, preset, "rotor_0", path);
+  const cfd::Mesh mesh = cfd::read_gmsh(path, cfd::vehicle_patch_kinds(vehicle));
+  std::filesystem::remove(path);
+  const cfd::Patch* blades = find_patch(mesh, "blades_0");
+  ASSERT_NE(blades, nullptr);
+
+  const flight::Propeller& prop = vehicle.propellers.front();
+  std::vector<double> near_edges, mid_chord;  // triangle sizes [m]
+  double smallest_near_leading_edge_m = 1.0;
+  for (cfd::Index f = blades->first_face; f < blades->first_face + blades->face_count; ++f) {
+    const Eigen::Vector3d c = mesh.face_centroid[f];
+    if (c.x() < 0.25 || c.x() > 0.6 || std::abs(c.z()) > 0.2) continue;  // blade 0, inboard of the tip
+    const double fraction = (c.x() - prop.hub_radius_m) / (prop.radius_m - prop.hub_radius_m);
+    const double chord_m = prop.root_chord_m + fraction * (prop.tip_chord_m - prop.root_chord_m);
+    const double pitch_rad = (prop.collective_deg + prop.root_twist_deg +
+                              fraction * (prop.tip_twist_deg - prop.root_twist_deg)) * pi / 180.0;
+    const Eigen::Vector2d yz(c.y(), c.z());
+    const Eigen::Vector2d leading(0.25 * chord_m * std::sin(pitch_rad), -0.25 * chord_m * std::cos(pitch_rad));
+    const Eigen::Vector2d trailing(-0.75 * chord_m * std::sin(pitch_rad), 0.75 * chord_m * std::cos(pitch_rad));
+    const double to_leading_m = (yz - leading).norm(), to_trailing_m = (yz - trailing).norm();
+    const double size_m = equilateral_edge_m(mesh.face_area_vector[f]);
+    if (std::min(to_leading_m, to_trailing_m) < edge_m) near_edges.push_back(size_m);
+    if (to_leading_m < edge_m) smallest_near_leading_edge_m = std::min(smallest_near_leading_edge_m, size_m);
+    if (std::min(to_leading_m, to_trailing_m) > 0.04) mid_chord.push_back(size_m);
+  }
+  ASSERT_GT(near_edges.size(), 50u);
+  ASSERT_GT(mid_chord.size(), 50u);
+  const auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  std::printf("rotor_0 with %.3f m edges: %d cells; blade 0 triangles within %.3f m of an edge: %zu, median %.4f m;"
+              " farther than 0.04 m: %zu, median %.4f m; smallest at the leading edge %.4f m\n",
+              edge_m, static_cast<int>(mesh.cell_count()), edge_m, near_edges.size(), median(near_edges),
+              mid_chord.size(), median(mid_chord), smallest_near_leading_edge_m);
+  EXPECT_LT(smallest_near_leading_edge_m, edge_m);
+  EXPECT_LT(median(near_edges), 1.25 * edge_m);
+  EXPECT_GT(median(mid_chord), 0.85 * blade_m);  // the rest of the blade keeps the blade size
+
+  // Still a valid mesh without slivers (the bounds of HasNoSliverTetrahedra).
+  double worst_shape = 1.0;
+  int under_a_tenth = 0;
+  for (cfd::Index c = 0; c < mesh.cell_count(); ++c) {
+    ASSERT_GT(mesh.cell_volume[c], 0.0);
+    const double shape = tetrahedron_shape(mesh, c);
+    worst_shape = std::min(worst_shape, shape);
+    under_a_tenth += shape < 0.1;
+  }
+  EXPECT_GT(worst_shape, 0.02);
+  EXPECT_LT(under_a_tenth, mesh.cell_count() / 500);
+  EXPECT_LT(boundary_area_sum(mesh).norm(), 1e-9);
+}
+
+// A size at the blade edges above the blade size, or below 0.1 mm, is refused before meshing.
+TEST(RotorZones, BladeEdgeSizeOutsideItsRangeIsRefusedNamingTheKey) {
+  const flight::Vehicle vehicle = any_rotor_count(isolated_rotor_path);
+  for (const double bad_m : {0.02, 5e-5, -0.004}) {
+    cfd::MeshPreset preset = cfd::mesh_preset("coarse");
+    preset.sizes.blade_edge_m = bad_m;
+    try {
+      cfd::mesh_zone(vehicle, preset, "rotor_0", scratch_msh("refused"));
+      ADD_FAILURE() << "blade_edge_m " << bad_m << " was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("blade_edge_m"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(IsolatedRotorFuselageZone, IsTheFarFieldSphereMinusTheRotorZone) {
   const flight::Vehicle vehicle = any_rotor_count(isolated_rotor_path);
   const cfd::Mesh mesh = coarse_zone_mesh(vehicle, "fuselage_zone");

@@ -557,7 +557,8 @@ void generate_surfaces_with_refined_blade_edges(const BladeEdges& blades) {
   gmsh::option::setNumber("Mesh.MeshOnlyEmpty", 1);
   gmsh::model::mesh::generate(2);
   gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 1);
-  gmsh::option::setNumber("Mesh.MeshOnlyEmpty", 0);
+  // Mesh.MeshOnlyEmpty stays on: after the clear, generate(3) would otherwise mesh every
+  // surface again in one pass (and undo the blades' second one).
 }
 
 // Elements of one Gmsh type in the whole model (4: 4-node tetrahedron, 2: 3-node triangle).
