@@ -108,7 +108,8 @@ for size, edge in cases:
         log = path[:-5] + ".err"
         lines = [l for l in open(log)] if os.path.exists(log) else []
         last = next((l.strip() for l in reversed(lines) if " revolution " in l), "no revolution yet")
-        print(f"({name}: no result yet; {log}: {last})")
+        error = next((l.strip() for l in reversed(lines) if "error:" in l), None)
+        print(f"({name}: " + (f"failed: {error}; its last revolution" if error else "no result yet") + f"; {log}: {last})")
         continue
     r = json.load(open(path))
     run, cells = r["runs"][0], "?"
