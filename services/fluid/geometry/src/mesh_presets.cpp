@@ -49,9 +49,13 @@ nlohmann::json to_json(const GeometryOptions& o) {
           {"section_points_per_side", o.section_points_per_side}, {"span_stations", o.span_stations}};
 }
 
+// blade_edge_m only when set, so that a manifest without edge refinement reads as before in
+// programs built before the key.
 nlohmann::json to_json(const MeshSizes& z) {
-  return {{"blade_m", z.blade_m}, {"hub_m", z.hub_m}, {"rotor_zone_m", z.rotor_zone_m},
-          {"fuselage_m", z.fuselage_m}, {"farfield_m", z.farfield_m}, {"blade_edge_m", z.blade_edge_m}};
+  nlohmann::json sizes = {{"blade_m", z.blade_m}, {"hub_m", z.hub_m}, {"rotor_zone_m", z.rotor_zone_m},
+                          {"fuselage_m", z.fuselage_m}, {"farfield_m", z.farfield_m}};
+  if (z.blade_edge_m > 0.0) sizes["blade_edge_m"] = z.blade_edge_m;
+  return sizes;
 }
 
 std::string mesh_presets_file() { return FLUID_MESH_PRESETS_FILE; }
