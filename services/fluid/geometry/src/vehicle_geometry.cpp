@@ -114,12 +114,16 @@ bool is_propeller_stand_in(const Solid& solid, const Vehicle& vehicle) {
   return false;
 }
 
+}  // namespace
+
 std::vector<Solid> fuselage_solids(const Vehicle& vehicle) {
   std::vector<Solid> result;
   for (const Solid& solid : vehicle.airframe)
     if (!is_propeller_stand_in(solid, vehicle)) result.push_back(solid);
   return result;
 }
+
+namespace {
 
 std::vector<int> add_solids(const std::vector<Solid>& solids, const Eigen::Vector3d& origin_m) {
   std::vector<int> tags;

@@ -387,6 +387,33 @@ WallLoads ResolvedFlow::loads(const Eigen::Quaterniond& orientation) const {
   return split_loads(parts_->wall_gauge_loads(), parts_->walls, parts_->rotors, scales_, orientation);
 }
 
+const cfd::Solver& ResolvedFlow::solver_on_one_rank() const {
+  if (parts_->decomposed)
+    throw std::logic_error("ResolvedFlow: the whole solver and mesh are there on one rank only, not over " +
+                           std::to_string(rank_count(parts_->ranks)) + " ranks");
+  return parts_->solver;
+}
+
+const cfd::Mesh& ResolvedFlow::mesh_on_one_rank() const {
+  solver_on_one_rank();  // refuses ranks
+  return parts_->sliding.mesh();
+}
+
+std::vector<WallFaceForce> ResolvedFlow::airframe_face_forces() const {
+  const cfd::Solver& solver = solver_on_one_rank();
+  const cfd::Mesh& mesh = parts_->sliding.mesh();
+  const double p_inf = solver.free_stream()[4];
+  std::vector<WallFaceForce> faces;
+  for (const WallPatch& wall : parts_->walls) {
+    if (wall.component >= 0) continue;  // a rotor's (blades, hub)
+    const cfd::Patch& patch = mesh.patches[wall.patch];
+    for (cfd::Index f = patch.first_face; f < patch.first_face + patch.face_count; ++f)
+      faces.push_back({mesh.face_centroid[f] * scales_.length_m,
+                       solver.face_loads(f, cfd::Vec3::Zero(), p_inf).force * scales_.force_N()});
+  }
+  return faces;
+}
+
 void ResolvedFlow::save(const std::string& path) const {
   const cfd::Solver::FlowState state = parts_->flow_state();  // gathered to rank 0
   if (parts_->root) save_flow_checkpoint(path, {state, static_cast<std::int64_t>(steps_)});

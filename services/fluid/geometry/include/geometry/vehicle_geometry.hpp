@@ -74,6 +74,12 @@ std::vector<Eigen::Vector2d> naca_section_polygon(const NacaFourDigit& section,
 // Area of that polygon [chord^2] (shoelace), for checks.
 double polygon_area(const std::vector<Eigen::Vector2d>& polygon);
 
+// --- Airframe ---------------------------------------------------------------------------
+
+// The airframe solids that the fuselage wall is the union of (geometry frame, as in the file):
+// every airframe solid except the propeller stand-ins (above).
+std::vector<flight::Solid> fuselage_solids(const flight::Vehicle& vehicle);
+
 // --- Zones ------------------------------------------------------------------------------
 
 // Zone names in file order: "fuselage_zone", then "rotor_<i>" for every rotor.

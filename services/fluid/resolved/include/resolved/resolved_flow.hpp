@@ -41,6 +41,7 @@
 #include "resolved/convergence.hpp"
 #include "flight/scenario.hpp"
 #include "flight/vehicle.hpp"
+#include "resolved/airframe_components.hpp"
 #include "resolved/load_split.hpp"
 #include "resolved/reference_scales.hpp"
 
@@ -137,6 +138,16 @@ class ResolvedFlow {
   double last_interface_update_s() const { return last_.interface_update_s; }  // [s] wall
   std::size_t cell_count() const;
   double time_s() const;
+
+  // Study tools, one rank only (std::logic_error on more): every face of the walls that the
+  // loads give to the fuselage (the airframe: resolved/load_split.hpp), its centroid [m] and the
+  // force of its gauge pressure (p - p_inf) [N], body frame, in the walls' face order; their sum
+  // is the fuselage force of loads(). The solver and its mesh (in L, body axes), for a study's
+  // own look at the field.
+  std::vector<WallFaceForce> airframe_face_forces() const;
+  const cfd::Solver& solver_on_one_rank() const;
+  const cfd::Mesh& mesh_on_one_rank() const;
+  const ReferenceScales& scales() const { return scales_; }
 
  private:
   struct Parts;  // the manifest, the sliding mesh, the solver, the walls (resolved_flow.cpp)
