@@ -13,3 +13,10 @@ target_include_directories(sphere_low_mach_study PRIVATE ${CMAKE_SOURCE_DIR}/tes
 target_compile_definitions(sphere_low_mach_study PRIVATE
   CFD_SPHERE_GEO_FILE="${CMAKE_SOURCE_DIR}/tests/cfd/sphere_far_field.geo")
 flight_warnings(sphere_low_mach_study)
+
+# The airframe drag study (issue 10 item 6; README "Resolved CFD"; airframe_drag_study.sh): not
+# run by bench.sh.
+add_executable(airframe_drag airframe_drag.cpp)
+target_link_libraries(airframe_drag PRIVATE fluid_resolved flight_common CLI11::CLI11)
+target_compile_definitions(airframe_drag PRIVATE FLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+flight_warnings(airframe_drag)
