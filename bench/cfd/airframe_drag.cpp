@@ -1,18 +1,25 @@
 // airframe_drag (issue 10 item 6, the airframe; README "Resolved CFD"; run by
 // bench/cfd/airframe_drag_study.sh, not CI): the vehicle held in a free stream on the resolved
-// flow, the rotors stopped (--speed 0: run until the drag is steady, SteadyWindow in
-// resolved/airframe_components.hpp) or turning (--speed W: --revolutions, the loads averaged
-// over the last one), and the drag per component: the airframe wall's faces given to the
-// nearest airframe solid (fuselage body, arms, nacelles, skids: resolved/airframe_components.hpp)
-// and each rotor's blades and hub (drag along the stream and in-plane force H). Drag D [N] is
-// the force along the air's velocity past the vehicle, drag area D / q [m^2] with
+// flow, and its drag per component: the airframe wall's faces given to the nearest airframe
+// solid (fuselage body, arms, nacelles, skids: resolved/airframe_components.hpp) and each
+// rotor's blades and hub (drag along the stream and in-plane force H).
+// - Rotors stopped (--speed 0): the steady problem (ResolvedOptions::steady, LU-SGS with local
+//   pseudo-time steps), in chunks of --chunk iterations, until the drag over the last --window
+//   chunks spans at most --tolerance of its mean (SteadyWindow) or --max-chunks; checkpoints
+//   (--checkpoint FILE: FILE and FILE.flow every --checkpoint-every chunks; resumed if FILE
+//   exists). Printed: the iterations, the residual's drop from the first iteration, and the
+//   cells whose density still moved most over the last chunk.
+// - Rotors turning (--speed W): dual time steps of --dt, --revolutions revolutions from an
+//   impulsive start, the loads averaged over the last one. No checkpoints.
+// Drag D [N] is the force along the air's velocity past the vehicle, drag area D / q [m^2] with
 // q = rho |U|^2 / 2. Also the flow's spurious entropy as a total-pressure loss
 // Delta p0_s / q = (1 - exp(-Delta s / R)) p0 / q (zero in exact inviscid flow without shocks),
-// its largest value and where, and the wake's total-pressure deficit integrated over planes
-// behind the vehicle (about the drag, for low Mach, once the wake's static pressure recovered).
+// its largest value and where, and its integral over slabs behind the vehicle (for low Mach and
+// once the wake's static pressure has recovered, the drag area that the entropy accounts for).
 // Frames: body axes, x forward, y up; a vehicle flying forward at U sees --free-stream -U 0 0.
 // One rank. Exit status 0, 2 for a bad input, 1 for anything else.
 #include "cfd/physics.hpp"
+#include "cfd/scheme_options.hpp"
 #include "cfd/solver.hpp"
 #include "flight/json_config.hpp"
 #include "flight/scenario.hpp"
@@ -26,6 +33,7 @@
 #include <mpi.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -44,12 +52,13 @@ struct Options {
   resolved::ResolvedOptions resolved;
   std::vector<double> free_stream{-7.7, 0.0, 0.0};  // [m/s] air past the vehicle, body axes
   double speed_rad_s = 0.0;                         // [rad/s] every rotor; 0 stopped
-  double dt_s = 0.05;                               // [s] physical step
-  int max_steps = 400;
-  int window = 20;                                  // [steps] steady judged over these
+  double dt_s = 0.001;                              // [s] physical step (turning)
+  int chunk = 50;                                   // [-] steady iterations between looks at the drag (stopped)
+  int max_steps = 100;                              // [chunks] at most (stopped)
+  int window = 6;                                   // [chunks] steady judged over these
   double tolerance = 0.01;                          // [-] of the drag's span over the window
   int revolutions = 3;                              // turning: this many, the last averaged
-  int checkpoint_every = 10;                        // [steps]
+  int checkpoint_every = 2;                         // [chunks]
   std::string checkpoint_path, out_path;
   double max_face_distance_m = 0.1;                 // [m] a face farther from every solid: refused (half the coarse airframe size)
 };
@@ -107,6 +116,36 @@ nlohmann::json loss_field(const resolved::ResolvedFlow& flow, const Eigen::Vecto
 
 nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
+// Where the flow still changes: the cells whose density moved most over the last chunk (from
+// `before`, the conserved state at its start), with their zone, place [m], volume [m^3], speed
+// relative to the vehicle over |U| and Cp.
+nlohmann::json still_changing(const resolved::ResolvedFlow& flow, const std::vector<cfd::Conserved>& before,
+                              const Eigen::Vector3d& air_nd, double length_m, int count) {
+  const cfd::Solver& solver = flow.solver_on_one_rank();
+  const cfd::Mesh& mesh = flow.mesh_on_one_rank();
+  const std::vector<cfd::Conserved>& now = solver.conserved();
+  std::vector<std::pair<double, cfd::Index>> change;
+  for (cfd::Index c = 0; c < mesh.cell_count(); ++c) change.emplace_back(std::abs(now[c][0] - before[c][0]), c);
+  const auto top = change.begin() + std::min<std::ptrdiff_t>(count, static_cast<std::ptrdiff_t>(change.size()));
+  std::partial_sort(change.begin(), top, change.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  const double q_nd = 0.5 * air_nd.squaredNorm();
+  nlohmann::json cells = nlohmann::json::array();
+  for (auto it = change.begin(); it != top; ++it) {
+    const cfd::Index c = it->second;
+    std::string zone;
+    for (const cfd::Zone& z : mesh.zones)
+      if (c >= z.first_cell && c < z.first_cell + z.cell_count) zone = z.name;
+    const cfd::Primitive w = solver.primitive(c);
+    const Eigen::Vector3d u(w[1], w[2], w[3]);
+    // Relative to the vehicle, which moves at -air: u_rel = u + air.
+    cells.push_back({{"density_change", it->first}, {"zone", zone}, {"at_m", vec(mesh.cell_centroid[c] * length_m)},
+                     {"volume_m3", mesh.cell_volume[c] * std::pow(length_m, 3)},
+                     {"relative_speed_over_U", (u + air_nd).norm() / air_nd.norm()},
+                     {"cp", (w[4] - 1.0 / cfd::heat_capacity_ratio) / q_nd}});
+  }
+  return cells;
+}
+
 int run(const Options& o) {
   const Vehicle vehicle = load_vehicle(o.vehicle_path, RotorCountRule::one_to_eight);
   const Scenario scenario = load_scenario(o.scenario_path);
@@ -123,26 +162,34 @@ int run(const Options& o) {
   const std::size_t rotors = vehicle.rotors.size();
   const std::vector<double> speeds(rotors, o.speed_rad_s);
 
-  resolved::ResolvedFlow flow(vehicle, scenario, o.resolved);
+  const bool turning = o.speed_rad_s > 0.0;
+  resolved::ResolvedOptions resolved_options = o.resolved;
+  resolved_options.steady = !turning;  // stopped: the steady problem, local pseudo-time steps
+  resolved::ResolvedFlow flow(vehicle, scenario, resolved_options);
   fluid::BodyMotion held;
   held.velocity_world = -air;  // the vehicle moves against the air: the same flow seen from it
-  const bool turning = o.speed_rad_s > 0.0;
+  // Turning: physical steps of dt; stopped: chunks of o.chunk steady iterations.
   const long per_revolution = turning ? resolved::steps_per_revolution(o.speed_rad_s, o.dt_s) : 0;
   const long max_steps = turning ? o.revolutions * per_revolution : o.max_steps;
 
-  // Checkpoint: FILE (JSON: steps, drag history) names FILE.flow; resumed if it exists.
-  long step = 0;
+  // Checkpoint (stopped rotors): FILE (JSON: chunks, iterations, first residual, drag history)
+  // names FILE.flow; resumed if it exists.
+  long step = 0, iterations = 0;
+  double first_residual = 0.0, last_residual = 0.0;
   std::vector<double> drag_history;
   if (!o.checkpoint_path.empty() && std::filesystem::exists(o.checkpoint_path)) {
+    if (turning) throw ConfigError("--checkpoint: for stopped rotors only");
     const nlohmann::json c = ConfigNode::load_file(o.checkpoint_path).json();
-    if (c.at("dt_s").get<double>() != o.dt_s || c.at("speed_rad_s").get<double>() != o.speed_rad_s ||
-        c.at("free_stream_m_s").get<std::vector<double>>() != o.free_stream)
-      throw ConfigError("--checkpoint " + o.checkpoint_path + ": another run's (dt, speed or free stream differ)");
+    if (c.at("chunk").get<int>() != o.chunk || c.at("free_stream_m_s").get<std::vector<double>>() != o.free_stream)
+      throw ConfigError("--checkpoint " + o.checkpoint_path + ": another run's (chunk or free stream differ)");
     flow.restore(o.checkpoint_path + ".flow");
-    step = c.at("steps").get<long>();
+    step = c.at("chunks").get<long>();
+    iterations = c.at("iterations").get<long>();
+    first_residual = c.at("first_residual").get<double>();
+    last_residual = c.at("last_residual").get<double>();
     drag_history = c.at("drag_N").get<std::vector<double>>();
     for (double d : drag_history) steady.add(d);
-    std::fprintf(stderr, "airframe_drag: continued from %s at step %ld\n", o.checkpoint_path.c_str(), step);
+    std::fprintf(stderr, "airframe_drag: continued from %s after %ld chunks\n", o.checkpoint_path.c_str(), step);
   }
 
   // Turning: the loads of the last revolution averaged (face forces and rotor forces).
@@ -151,19 +198,37 @@ int run(const Options& o) {
   long averaged = 0;
   resolved::WallLoads last;
   const auto start = std::chrono::steady_clock::now();
-  std::string stop = "step cap";
+  std::string stop = turning ? "revolutions" : "chunk cap";
+  std::vector<cfd::Conserved> before_chunk;
   while (step < max_steps) {
-    last = flow.step(held, speeds, o.dt_s);
+    if (turning) {
+      last = flow.step(held, speeds, o.dt_s);
+    } else {
+      before_chunk = flow.solver_on_one_rank().conserved();
+      const cfd::IterationReport r = flow.iterate_steady(held, o.chunk);
+      if (iterations == 0) first_residual = r.first_residual;
+      iterations += r.iterations;
+      last_residual = r.last_residual;
+      last = flow.loads(held.orientation);
+    }
     ++step;
     const double drag = last.total.force_world.dot(along);
     drag_history.push_back(drag);
     steady.add(drag);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::fprintf(stderr,
-                 "airframe_drag: step %ld t %.3f s: drag %.2f N (D/q %.4f m^2; airframe %.2f N), %d inner iterations, "
-                 "residual drop %.2e, window span %.4f, %.1f s wall\n",
-                 step, static_cast<double>(step) * o.dt_s, drag, drag / q_pa, last.total.fuselage_force_world.dot(along),
-                 flow.last_step().inner_iterations, flow.last_step().drop(), steady.relative_span(), wall);
+    if (turning)
+      std::fprintf(stderr,
+                   "airframe_drag: step %ld t %.4f s: drag %.2f N (D/q %.4f m^2; airframe %.2f N), %d inner iterations, "
+                   "residual %.3e -> %.3e (drop %.2e), %.1f s wall\n",
+                   step, static_cast<double>(step) * o.dt_s, drag, drag / q_pa,
+                   last.total.fuselage_force_world.dot(along), flow.last_step().inner_iterations,
+                   flow.last_step().residual_initial, flow.last_step().residual_final, flow.last_step().drop(), wall);
+    else
+      std::fprintf(stderr,
+                   "airframe_drag: %ld iterations: drag %.3f N (D/q %.5f m^2; airframe %.3f N), residual %.3e "
+                   "(drop %.2e from the first), window span %.4f, %.1f s wall\n",
+                   iterations, drag, drag / q_pa, last.total.fuselage_force_world.dot(along), last_residual,
+                   last_residual / first_residual, steady.relative_span(), wall);
     if (turning && step > max_steps - per_revolution) {
       const std::vector<resolved::WallFaceForce> faces = flow.airframe_face_forces();
       if (mean_faces.empty()) mean_faces.assign(faces.size(), {});
@@ -174,20 +239,21 @@ int run(const Options& o) {
       for (std::size_t i = 0; i < rotors; ++i) mean_rotor[i] += last.total.rotor_force_world[i];
       ++averaged;
     }
-    if (!o.checkpoint_path.empty() && step % o.checkpoint_every == 0 && !turning) {
+    if (!turning && !o.checkpoint_path.empty() && step % o.checkpoint_every == 0) {
       flow.save(o.checkpoint_path + ".flow.tmp");
       std::filesystem::rename(o.checkpoint_path + ".flow.tmp", o.checkpoint_path + ".flow");
-      write_text_atomically(o.checkpoint_path, nlohmann::json{{"dt_s", o.dt_s}, {"speed_rad_s", o.speed_rad_s},
-                                                              {"free_stream_m_s", o.free_stream}, {"steps", step},
-                                                              {"drag_N", drag_history}}.dump() + "\n");
+      write_text_atomically(o.checkpoint_path,
+                            nlohmann::json{{"chunk", o.chunk}, {"free_stream_m_s", o.free_stream}, {"chunks", step},
+                                           {"iterations", iterations}, {"first_residual", first_residual},
+                                           {"last_residual", last_residual}, {"drag_N", drag_history}}
+                                    .dump() + "\n");
     }
     if (!turning && steady.steady()) {
       stop = "steady";
       break;
     }
   }
-  if (turning) stop = "revolutions";
-  if (step == 0) throw ConfigError("--max-steps: no step run");
+  if (step == 0) throw ConfigError("--max-chunks: nothing run");
   if (!turning) {
     last = flow.loads(held.orientation);  // the current flow (also after a resume that ran nothing)
     mean_faces = flow.airframe_face_forces();
@@ -199,8 +265,13 @@ int run(const Options& o) {
 
   const resolved::AirframeSplit split = resolved::split_airframe(solids, mean_faces, o.max_face_distance_m);
   nlohmann::json components = nlohmann::json::array();
-  std::printf("airframe_drag: |U| %.2f m/s, q %.2f Pa, rotors %s, %ld steps of %.4f s, stop: %s\n", air.norm(), q_pa,
-              turning ? (std::to_string(o.speed_rad_s) + " rad/s").c_str() : "stopped", step, o.dt_s, stop.c_str());
+  if (turning)
+    std::printf("airframe_drag: |U| %.2f m/s, q %.2f Pa, rotors at %.1f rad/s, %ld steps of %.4f s (%d revolutions, the "
+                "last averaged), stop: %s\n", air.norm(), q_pa, o.speed_rad_s, step, o.dt_s, o.revolutions, stop.c_str());
+  else
+    std::printf("airframe_drag: |U| %.2f m/s, q %.2f Pa, rotors stopped, steady: %ld iterations, residual drop %.2e, "
+                "drag span over the last %d chunks %.4f of its mean, stop: %s\n", air.norm(), q_pa, iterations,
+                last_residual / first_residual, o.window, steady.relative_span(), stop.c_str());
   std::printf("  %-22s %8s %12s %12s\n", "component", "faces", "drag [N]", "D/q [m^2]");
   Eigen::Vector3d total = split.total_N;
   for (const auto& g : split.groups) {
@@ -232,7 +303,7 @@ int run(const Options& o) {
               total_drag / q_pa, split.total_N.dot(along), rotor_drag, total.y());
   std::printf("  airframe faces: %zu, farthest from its solid %.4f m\n", split.face_solid.size(), split.worst_distance_m);
   const resolved::ConvergenceSummary& summary = flow.summary();
-  std::printf("  inner iterations: %s\n", summary.text().c_str());
+  if (turning) std::printf("  inner iterations: %s\n", summary.text().c_str());
 
   double x_tail_m = 0.0;  // the airframe's last point downstream
   for (const auto& f : mean_faces) x_tail_m = std::max(x_tail_m, f.centroid_m.dot(along));
@@ -240,6 +311,13 @@ int run(const Options& o) {
   const Eigen::Vector3d air_nd = air / s.sound_speed_m_s;
   const double q_nd = 0.5 * air_nd.squaredNorm();  // rho = 1
   const nlohmann::json loss = loss_field(flow, air_nd, q_nd, s.length_m, x_tail_m);
+  const nlohmann::json changing =
+      before_chunk.empty() ? nlohmann::json::array() : still_changing(flow, before_chunk, air_nd, s.length_m, 12);
+  for (const auto& c : changing)
+    std::printf("  still changing: density by %.2e in %s at [%.3f %.3f %.3f] m, %.2e m^3, |u_rel|/U %.2f, Cp %.2f\n",
+                c["density_change"].get<double>(), c["zone"].get<std::string>().c_str(), c["at_m"][0].get<double>(),
+                c["at_m"][1].get<double>(), c["at_m"][2].get<double>(), c["volume_m3"].get<double>(),
+                c["relative_speed_over_U"].get<double>(), c["cp"].get<double>());
   std::printf("  entropy loss: worst Delta p0_s / q %.3f at [%.2f %.2f %.2f] m; volume above 0.05 q %.3f m^3\n",
               loss["worst_loss_over_q"].get<double>(), loss["worst_at_m"][0].get<double>(),
               loss["worst_at_m"][1].get<double>(), loss["worst_at_m"][2].get<double>(),
@@ -253,7 +331,15 @@ int run(const Options& o) {
         o.out_path,
         nlohmann::json{{"vehicle", o.vehicle_path}, {"mesh_dir", o.resolved.mesh_dir},
                        {"free_stream_m_s", o.free_stream}, {"dynamic_pressure_Pa", q_pa},
-                       {"speed_rad_s", o.speed_rad_s}, {"dt_s", o.dt_s}, {"steps", step}, {"stop", stop},
+                       {"limiter", cfd::limiter_name(o.resolved.limiter)},
+                       {"wall_ghost", cfd::wall_gradient_ghost_name(o.resolved.wall_gradient_ghost)},
+                       {"low_mach_fix", o.resolved.low_mach_fix}, {"cfl", o.resolved.cfl},
+                       {"first_order", o.resolved.first_order},
+                       {"speed_rad_s", o.speed_rad_s}, {"dt_s", turning ? nlohmann::json(o.dt_s) : nlohmann::json()},
+                       {"steps_or_chunks", step}, {"chunk_iterations", turning ? 0 : o.chunk},
+                       {"steady_iterations", iterations},
+                       {"steady_residual_drop", turning ? nlohmann::json() : nlohmann::json(last_residual / first_residual)},
+                       {"stop", stop},
                        {"window_steps", o.window}, {"tolerance", o.tolerance},
                        {"window_relative_span", std::isfinite(steady.relative_span()) ? nlohmann::json(steady.relative_span()) : nlohmann::json()},
                        {"averaged_steps", turning ? averaged : 1}, {"components", components}, {"solids", solids_json},
@@ -261,6 +347,7 @@ int run(const Options& o) {
                        {"total_force_N", vec(total)}, {"total_drag_N", total_drag},
                        {"total_drag_area_m2", total_drag / q_pa}, {"drag_N_history", drag_history},
                        {"worst_face_distance_m", split.worst_distance_m}, {"entropy_loss", loss},
+                       {"still_changing_cells", changing},
                        {"inner_iterations", {{"steps", summary.steps()}, {"total", summary.total_iterations()},
                                              {"mean_per_step", summary.mean_iterations()},
                                              {"steps_at_cap", summary.capped_steps()},
@@ -282,9 +369,11 @@ int main(int argc, char** argv) {
       ->expected(3)->capture_default_str();
   app.add_option("--speed", o.speed_rad_s, "every rotor's speed [rad/s]; 0: stopped, run until the drag is steady")
       ->capture_default_str();
-  app.add_option("--dt", o.dt_s, "physical time step [s]")->capture_default_str();
-  app.add_option("--max-steps", o.max_steps, "steps at most (rotors stopped)")->capture_default_str();
-  app.add_option("--window", o.window, "steady: the drag's span over this many steps ...")->capture_default_str();
+  app.add_option("--dt", o.dt_s, "physical time step [s] (rotors turning)")->capture_default_str();
+  app.add_option("--chunk", o.chunk, "rotors stopped: steady pseudo-time iterations between looks at the drag")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--max-chunks", o.max_steps, "rotors stopped: chunks at most")->capture_default_str();
+  app.add_option("--window", o.window, "steady: the drag's span over this many chunks ...")->capture_default_str();
   app.add_option("--tolerance", o.tolerance, "... within this fraction of its mean (or of 1 N)")->capture_default_str();
   app.add_option("--revolutions", o.revolutions, "rotors turning: this many revolutions, the last averaged")
       ->capture_default_str();
@@ -295,8 +384,14 @@ int main(int argc, char** argv) {
   app.add_option("--cfl", o.resolved.cfl, "pseudo-time CFL (LU-SGS)")->capture_default_str();
   app.add_option("--max-rotor-angle", o.resolved.max_rotor_angle_deg, "most degrees a rotor turns per fluid step")
       ->capture_default_str();
+  app.add_flag("--first-order", o.resolved.first_order, "no reconstruction (first order in space)");
+  cfd::add_limiter_option(app, o.resolved.limiter);
+  cfd::add_wall_ghost_option(app, o.resolved.wall_gradient_ghost);
+  app.add_flag("--low-mach-fix,!--no-low-mach-fix", o.resolved.low_mach_fix,
+               "Rieper's low-Mach correction of Roe's dissipation (cfd/roe.hpp), on or off")
+      ->capture_default_str();
   app.add_option("--checkpoint", o.checkpoint_path, "save every --checkpoint-every steps here (stopped rotors); resume if it exists");
-  app.add_option("--checkpoint-every", o.checkpoint_every, "[steps]")->capture_default_str();
+  app.add_option("--checkpoint-every", o.checkpoint_every, "[chunks]")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--max-face-distance", o.max_face_distance_m, "[m] an airframe face farther from every solid is refused")
       ->capture_default_str();
   app.add_option("--out", o.out_path, "write the results as JSON here");

@@ -44,6 +44,8 @@ cfd::SolverConfig solver_config(const ResolvedOptions& options) {
   // amplified a step-to-step sawtooth of the rotor loads.
   c.extrapolate_initial_guess = options.extrapolate_initial_guess;
   if (options.implicit) c.pseudo_time_solver = cfd::PseudoTimeSolver::lusgs;
+  if (options.steady) c.time_mode = cfd::TimeMode::steady;
+  if (options.first_order) c.second_order = false;
   return c;
 }
 
@@ -397,6 +399,18 @@ const cfd::Solver& ResolvedFlow::solver_on_one_rank() const {
 const cfd::Mesh& ResolvedFlow::mesh_on_one_rank() const {
   solver_on_one_rank();  // refuses ranks
   return parts_->sliding.mesh();
+}
+
+cfd::IterationReport ResolvedFlow::iterate_steady(const fluid::BodyMotion& motion, int iterations) {
+  if (!options_.steady) throw std::logic_error("ResolvedFlow::iterate_steady needs ResolvedOptions::steady");
+  solver_on_one_rank();  // refuses ranks
+  cfd::Solver& solver = parts_->solver;
+  const std::vector<double> stopped(parts_->sliding.rotating_zones().size(), 0.0);
+  solver.set_zone_angular_speeds(stopped);
+  const double t = scales_.time_s();
+  solver.set_rigid_motion(motion.orientation.conjugate() * motion.velocity_world / scales_.sound_speed_m_s,
+                          motion.angular_velocity_body * t);
+  return solver.iterate_steady(iterations, 0.0);  // a drop of 0 is never reached: exactly `iterations`
 }
 
 std::vector<WallFaceForce> ResolvedFlow::airframe_face_forces() const {

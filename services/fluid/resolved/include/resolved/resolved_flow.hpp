@@ -77,6 +77,10 @@ struct ResolvedOptions {
   double venkatakrishnan_k = cfd::SolverConfig{}.venkatakrishnan_k;
   bool low_mach_fix = cfd::SolverConfig{}.low_mach_fix;
   bool extrapolate_initial_guess = cfd::SolverConfig{}.extrapolate_initial_guess;
+  // Steady problems (study tools, one rank): the solver without the physical time term, driven
+  // by iterate_steady instead of step (cfd::TimeMode::steady, local pseudo-time steps).
+  bool steady = false;
+  bool first_order = false;          // studies: no reconstruction (cfd::SolverConfig::second_order off)
   bool log_steps = false;            // a line per bus step on stderr (sub-steps, iterations, drop, loads)
   std::string snapshot_dir;          // "" = no field snapshots
   int snapshot_every = 0;            // [steps] 0 = none
@@ -145,6 +149,10 @@ class ResolvedFlow {
   // is the fuselage force of loads(). The solver and its mesh (in L, body axes), for a study's
   // own look at the field.
   std::vector<WallFaceForce> airframe_face_forces() const;
+  // With ResolvedOptions::steady, one rank: `iterations` pseudo-time iterations of the steady
+  // flow about the vehicle moving with `motion` (body frame at rest, rotors stopped), exactly
+  // that many (no early stop); the report's residuals are the density residual's RMS.
+  cfd::IterationReport iterate_steady(const fluid::BodyMotion& motion, int iterations);
   const cfd::Solver& solver_on_one_rank() const;
   const cfd::Mesh& mesh_on_one_rank() const;
   const ReferenceScales& scales() const { return scales_; }
