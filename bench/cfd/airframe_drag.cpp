@@ -60,6 +60,9 @@ struct Options {
   int revolutions = 3;                              // turning: this many, the last averaged
   int checkpoint_every = 2;                         // [chunks]
   std::string checkpoint_path, out_path;
+  std::string start_flow_path;                      // a saved flow of this mesh as the initial guess
+  double start_flow_speed_m_s = 0.0;                // [m/s] its free stream's speed (0: this run's)
+  std::string save_flow_path;
   double max_face_distance_m = 0.1;                 // [m] a face farther from every solid: refused (half the coarse airframe size)
 };
 
@@ -192,6 +195,13 @@ int run(const Options& o) {
     std::fprintf(stderr, "airframe_drag: continued from %s after %ld chunks\n", o.checkpoint_path.c_str(), step);
   }
 
+  if (step == 0 && !o.start_flow_path.empty()) {
+    flow.restore(o.start_flow_path);
+    if (o.start_flow_speed_m_s > 0.0) flow.rescale_speed(air.norm() / o.start_flow_speed_m_s);
+    std::fprintf(stderr, "airframe_drag: started from %s (rescaled from %.2f m/s)\n", o.start_flow_path.c_str(),
+                 o.start_flow_speed_m_s > 0.0 ? o.start_flow_speed_m_s : air.norm());
+  }
+
   // Turning: the loads of the last revolution averaged (face forces and rotor forces).
   std::vector<resolved::WallFaceForce> mean_faces;
   std::vector<Eigen::Vector3d> mean_rotor(rotors, Eigen::Vector3d::Zero());
@@ -263,6 +273,7 @@ int run(const Options& o) {
     for (auto& r : mean_rotor) r /= static_cast<double>(averaged);
   }
 
+  if (!o.save_flow_path.empty()) flow.save(o.save_flow_path);
   const resolved::AirframeSplit split = resolved::split_airframe(solids, mean_faces, o.max_face_distance_m);
   nlohmann::json components = nlohmann::json::array();
   if (turning)
@@ -335,6 +346,7 @@ int run(const Options& o) {
                        {"wall_ghost", cfd::wall_gradient_ghost_name(o.resolved.wall_gradient_ghost)},
                        {"low_mach_fix", o.resolved.low_mach_fix}, {"cfl", o.resolved.cfl},
                        {"first_order", o.resolved.first_order},
+                       {"start_flow", o.start_flow_path}, {"start_flow_speed_m_s", o.start_flow_speed_m_s},
                        {"speed_rad_s", o.speed_rad_s}, {"dt_s", turning ? nlohmann::json(o.dt_s) : nlohmann::json()},
                        {"steps_or_chunks", step}, {"chunk_iterations", turning ? 0 : o.chunk},
                        {"steady_iterations", iterations},
@@ -394,6 +406,12 @@ int main(int argc, char** argv) {
   app.add_option("--checkpoint-every", o.checkpoint_every, "[chunks]")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--max-face-distance", o.max_face_distance_m, "[m] an airframe face farther from every solid is refused")
       ->capture_default_str();
+  app.add_option("--start-flow", o.start_flow_path, "start from this saved flow of the same mesh (not on a resume)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--start-flow-speed", o.start_flow_speed_m_s,
+                 "[m/s] the start flow's free-stream speed: its perturbation is rescaled to this run's")
+      ->capture_default_str();
+  app.add_option("--save-flow", o.save_flow_path, "write the final flow here");
   app.add_option("--out", o.out_path, "write the results as JSON here");
   CLI11_PARSE(app, argc, argv);
   MPI_Init(&argc, &argv);

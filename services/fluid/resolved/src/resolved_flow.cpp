@@ -413,6 +413,22 @@ cfd::IterationReport ResolvedFlow::iterate_steady(const fluid::BodyMotion& motio
   return solver.iterate_steady(iterations, 0.0);  // a drop of 0 is never reached: exactly `iterations`
 }
 
+void ResolvedFlow::rescale_speed(double ratio) {
+  if (!(ratio > 0.0)) throw std::invalid_argument("ResolvedFlow::rescale_speed: expected a ratio > 0");
+  solver_on_one_rank();  // refuses ranks
+  cfd::Solver& solver = parts_->solver;
+  const double p_rest = 1.0 / cfd::heat_capacity_ratio, rho_rest = 1.0;  // the paper's fluid at rest
+  std::vector<cfd::Conserved> q(solver.conserved().size());
+  for (std::size_t c = 0; c < q.size(); ++c) {
+    cfd::Primitive w = solver.primitive(static_cast<cfd::Index>(c));
+    w[0] = rho_rest + (w[0] - rho_rest) * ratio * ratio;
+    for (int k = 1; k <= 3; ++k) w[k] *= ratio;
+    w[4] = p_rest + (w[4] - p_rest) * ratio * ratio;
+    q[c] = cfd::to_conserved(w);
+  }
+  solver.set_conserved(q);
+}
+
 std::vector<WallFaceForce> ResolvedFlow::airframe_face_forces() const {
   const cfd::Solver& solver = solver_on_one_rank();
   const cfd::Mesh& mesh = parts_->sliding.mesh();
@@ -429,7 +445,10 @@ std::vector<WallFaceForce> ResolvedFlow::airframe_face_forces() const {
 }
 
 void ResolvedFlow::save(const std::string& path) const {
-  const cfd::Solver::FlowState state = parts_->flow_state();  // gathered to rank 0
+  cfd::Solver::FlowState state = parts_->flow_state();  // gathered to rank 0
+  // A steady solver keeps no previous time level: the saved flow is its own (a flow at rest in
+  // time), so that the file is whole and a dual-time run may start from it.
+  if (options_.steady && state.q_n.empty()) state.q_n = state.q;
   if (parts_->root) save_flow_checkpoint(path, {state, static_cast<std::int64_t>(steps_)});
 }
 

@@ -153,6 +153,10 @@ class ResolvedFlow {
   // flow about the vehicle moving with `motion` (body frame at rest, rotors stopped), exactly
   // that many (no early stop); the report's residuals are the density residual's RMS.
   cfd::IterationReport iterate_steady(const fluid::BodyMotion& motion, int iterations);
+  // One rank: the flow's perturbation from the fluid at rest rescaled to a free stream `ratio`
+  // times as fast (velocity by ratio, pressure and density perturbations by ratio^2: the
+  // low-Mach scaling), e.g. a converged flow at one speed as the initial guess at another.
+  void rescale_speed(double ratio);
   const cfd::Solver& solver_on_one_rank() const;
   const cfd::Mesh& mesh_on_one_rank() const;
   const ReferenceScales& scales() const { return scales_; }
