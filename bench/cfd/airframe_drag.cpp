@@ -7,8 +7,9 @@
 //   pseudo-time steps), in chunks of --chunk iterations, until the drag over the last --window
 //   chunks spans at most --tolerance of its mean (SteadyWindow) or --max-chunks; checkpoints
 //   (--checkpoint FILE: FILE and FILE.flow every --checkpoint-every chunks; resumed if FILE
-//   exists). Printed: the iterations, the residual's drop from the first iteration, and the
-//   cells whose density still moved most over the last chunk.
+//   exists). The loads are their mean over the last --window chunks (the last chunk's, within
+//   the tolerance, when steady). Printed: the iterations, the residual's drop from the first
+//   iteration, and the cells whose density still moved most over the last chunk.
 // - Rotors turning (--speed W): dual time steps of --dt, --revolutions revolutions from an
 //   impulsive start, the loads averaged over the last one. No checkpoints.
 // Drag D [N] is the force along the air's velocity past the vehicle, drag area D / q [m^2] with
@@ -35,6 +36,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <deque>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -210,6 +212,8 @@ int run(const Options& o) {
   const auto start = std::chrono::steady_clock::now();
   std::string stop = turning ? "revolutions" : "chunk cap";
   std::vector<cfd::Conserved> before_chunk;
+  std::deque<std::vector<resolved::WallFaceForce>> window_faces;  // stopped: the last window's chunks
+  std::deque<std::vector<Eigen::Vector3d>> window_rotors;
   while (step < max_steps) {
     if (turning) {
       last = flow.step(held, speeds, o.dt_s);
@@ -258,6 +262,14 @@ int run(const Options& o) {
                                            {"last_residual", last_residual}, {"drag_N", drag_history}}
                                     .dump() + "\n");
     }
+    if (!turning) {  // the last window's chunks, for the loads' mean over them
+      window_faces.push_back(flow.airframe_face_forces());
+      window_rotors.push_back(last.total.rotor_force_world);
+      if (window_faces.size() > static_cast<std::size_t>(o.window)) {
+        window_faces.pop_front();
+        window_rotors.pop_front();
+      }
+    }
     if (!turning && steady.steady()) {
       stop = "steady";
       break;
@@ -265,9 +277,24 @@ int run(const Options& o) {
   }
   if (step == 0) throw ConfigError("--max-chunks: nothing run");
   if (!turning) {
-    last = flow.loads(held.orientation);  // the current flow (also after a resume that ran nothing)
-    mean_faces = flow.airframe_face_forces();
-    for (std::size_t i = 0; i < rotors; ++i) mean_rotor[i] = last.total.rotor_force_world[i];
+    // The mean over the last window's chunks (the current flow's after a resume that ran none):
+    // when steady within the tolerance, the last chunk's to that tolerance; when not, the mean
+    // of what the iteration swings about.
+    if (window_faces.empty()) {
+      last = flow.loads(held.orientation);
+      window_faces.push_back(flow.airframe_face_forces());
+      window_rotors.push_back(last.total.rotor_force_world);
+    }
+    mean_faces.assign(window_faces.back().size(), {});
+    for (std::size_t k = 0; k < window_faces.size(); ++k) {
+      for (std::size_t f = 0; f < mean_faces.size(); ++f) {
+        mean_faces[f].centroid_m = window_faces[k][f].centroid_m;
+        mean_faces[f].force_N += window_faces[k][f].force_N / static_cast<double>(window_faces.size());
+      }
+      for (std::size_t i = 0; i < rotors; ++i)
+        mean_rotor[i] += window_rotors[k][i] / static_cast<double>(window_rotors.size());
+    }
+    averaged = static_cast<long>(window_faces.size());
   } else {
     for (auto& f : mean_faces) f.force_N /= static_cast<double>(averaged);
     for (auto& r : mean_rotor) r /= static_cast<double>(averaged);
@@ -281,7 +308,7 @@ int run(const Options& o) {
                 "last averaged), stop: %s\n", air.norm(), q_pa, o.speed_rad_s, step, o.dt_s, o.revolutions, stop.c_str());
   else
     std::printf("airframe_drag: |U| %.2f m/s, q %.2f Pa, rotors stopped, steady: %ld iterations, residual drop %.2e, "
-                "drag span over the last %d chunks %.4f of its mean, stop: %s\n", air.norm(), q_pa, iterations,
+                "drag span over the last %d chunks %.4f of its mean, stop: %s; loads: their mean over those chunks\n", air.norm(), q_pa, iterations,
                 last_residual / first_residual, o.window, steady.relative_span(), stop.c_str());
   std::printf("  %-22s %8s %12s %12s\n", "component", "faces", "drag [N]", "D/q [m^2]");
   Eigen::Vector3d total = split.total_N;
@@ -354,7 +381,7 @@ int run(const Options& o) {
                        {"stop", stop},
                        {"window_steps", o.window}, {"tolerance", o.tolerance},
                        {"window_relative_span", std::isfinite(steady.relative_span()) ? nlohmann::json(steady.relative_span()) : nlohmann::json()},
-                       {"averaged_steps", turning ? averaged : 1}, {"components", components}, {"solids", solids_json},
+                       {"averaged_steps_or_chunks", averaged}, {"components", components}, {"solids", solids_json},
                        {"airframe_drag_N", split.total_N.dot(along)}, {"rotor_drag_N", rotor_drag},
                        {"total_force_N", vec(total)}, {"total_drag_N", total_drag},
                        {"total_drag_area_m2", total_drag / q_pa}, {"drag_N_history", drag_history},

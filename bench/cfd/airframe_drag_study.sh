@@ -3,7 +3,7 @@
 # held sd03 vehicle (vehicles/sd03.json, coarse preset) in a 16.7 m/s and a 7.7 m/s free stream
 # from ahead (body x forward: --free-stream -U 0 0), the rotors stopped, the steady flow through
 # bench/cfd/airframe_drag (LU-SGS, CFL 100, local pseudo-time steps) until the drag over the last
-# 6 chunks of 50 iterations spans at most 1 % of its mean (or 100 chunks): per speed first order
+# 6 chunks of 50 iterations spans at most 1 % of its mean (or --max-chunks, 100): per speed first order
 # (from rest at the first speed, from the previous speed's flow rescaled at the next), then
 # second order from that first-order flow; optionally (--trim) the rotors at the hover speed of
 # the rig plant (vehicles/sd03_propeller_rig_coarse.json, 214.5 rad/s) at 7.7 m/s for
@@ -12,7 +12,7 @@
 # quasi-steady 0.55 m^2 (vehicles/sd03.json fuselage_drag: 1.10 m^2 x C_D 0.5).
 # A study for the README, not a CI test: a run takes 1-10 minutes at one thread.
 #   airframe_drag_study.sh [--mesh DIR] [--out DIR] [--speeds "16.7 7.7"] [--trim]
-#                          [--revolutions N] [--nice N] [--build DIR] [--table-only]
+#                          [--revolutions N] [--max-chunks N] [--nice N] [--build DIR] [--table-only]
 #                          [--drag "more airframe_drag options"]
 # The mesh: DIR if it holds zones.json (it must be flight_mesh --vehicle vehicles/sd03.json
 # --preset coarse), else made there. Checkpoints: each stopped run is airframe_drag
@@ -23,6 +23,7 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="${FLIGHT_BUILD_DIR:-$here/build}"
 mesh="" out="$here/build/airframe_drag_study" speeds="16.7 7.7" trim=0 revolutions=3 niceness=5 execute=1
+max_chunks=100
 drag_options=""
 while (($#)); do
   case "$1" in
@@ -31,6 +32,7 @@ while (($#)); do
     --speeds) speeds="$2"; shift 2 ;;
     --trim) trim=1; shift ;;
     --revolutions) revolutions="$2"; shift 2 ;;
+    --max-chunks) max_chunks="$2"; shift 2 ;;
     --nice) niceness="$2"; shift 2 ;;
     --build) build="$2"; shift 2 ;;
     --drag) drag_options="$2"; shift 2 ;;
@@ -71,7 +73,7 @@ if ((execute)); then
              "$drag_options (OMP_NUM_THREADS=$OMP_NUM_THREADS)" | tee -a "$run.err" >&2
         # shellcheck disable=SC2086  # $drag_options: several options on purpose
         nice -n "$niceness" "$build/bench/cfd/airframe_drag" --vehicle "$vehicle" --mesh-dir "$mesh" \
-          --free-stream "-$u" 0 0 --speed 0 --chunk 50 --max-chunks 100 --window 6 --tolerance 0.01 \
+          --free-stream "-$u" 0 0 --speed 0 --chunk 50 --max-chunks "$max_chunks" --window 6 --tolerance 0.01 \
           "${flags[@]}" "${start[@]}" --checkpoint "$run.checkpoint" --save-flow "$run.flow" $drag_options \
           --out "$run.json.partial" > "$run.out" 2>> "$run.err" \
           || { echo "airframe_drag at $u m/s ($order order) failed: $(tail -3 "$run.err")" >&2; exit 1; }
@@ -134,9 +136,10 @@ print("bemt model (vehicles/sd03.json fuselage_drag along x): 1.10 m^2 x C_D 0.5
 for k, r in runs.items():
     it = r["inner_iterations"]
     if r["speed_rad_s"] == 0:
+        last = r["drag_N_history"][-r["window_steps"]:]
         conv = f"{r['steady_iterations']} steady iterations, residual drop {r['steady_residual_drop']:.2e} from the " \
-               f"run's first, " \
-               f"drag span over the last {r['window_steps']} chunks {r['window_relative_span']}, stop: {r['stop']}"
+               f"run's first, total drag over the last {len(last)} chunks {min(last):.2f} .. {max(last):.2f} N " \
+               f"(the table: their mean), stop: {r['stop']}"
     else:
         conv = f"{r['steps_or_chunks']} steps, {it['mean_per_step']:.1f} inner iterations per step, median residual " \
                f"drop {it['median_residual_drop']:.2e}, {it['steps_at_cap']} at the cap"
