@@ -16,3 +16,12 @@ target_compile_definitions(rig_spin_up_tests PRIVATE FLIGHT_SOURCE_DIR="${PROJEC
 add_dependencies(rig_spin_up_tests flight_mesh)
 flight_warnings(rig_spin_up_tests)
 gtest_discover_tests(rig_spin_up_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
+
+# The stopped-rotor steady flow and the airframe's faces on a tiny test vehicle (resolved/resolved_flow.hpp).
+add_executable(rig_steady_airframe_tests steady_airframe_test.cpp)
+target_link_libraries(rig_steady_airframe_tests PRIVATE fluid_resolved flight_common GTest::gtest_main)
+target_compile_definitions(rig_steady_airframe_tests PRIVATE FLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FLIGHT_MESH_TOOL="$<TARGET_FILE:flight_mesh>")
+add_dependencies(rig_steady_airframe_tests flight_mesh)
+flight_warnings(rig_steady_airframe_tests)
+gtest_discover_tests(rig_steady_airframe_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
