@@ -44,6 +44,8 @@ cfd::SolverConfig solver_config(const ResolvedOptions& options) {
   // amplified a step-to-step sawtooth of the rotor loads.
   c.extrapolate_initial_guess = options.extrapolate_initial_guess;
   if (options.implicit) c.pseudo_time_solver = cfd::PseudoTimeSolver::lusgs;
+  if (options.steady) c.time_mode = cfd::TimeMode::steady;
+  if (options.first_order) c.second_order = false;
   return c;
 }
 
@@ -404,8 +406,66 @@ WallLoads ResolvedFlow::loads(const Eigen::Quaterniond& orientation) const {
   return split_loads(parts_->wall_gauge_loads(), parts_->walls, parts_->rotors, scales_, orientation);
 }
 
+const cfd::Solver& ResolvedFlow::solver_on_one_rank() const {
+  if (parts_->decomposed)
+    throw std::logic_error("ResolvedFlow: the whole solver and mesh are there on one rank only, not over " +
+                           std::to_string(rank_count(parts_->ranks)) + " ranks");
+  return parts_->solver;
+}
+
+const cfd::Mesh& ResolvedFlow::mesh_on_one_rank() const {
+  solver_on_one_rank();  // refuses ranks
+  return parts_->sliding.mesh();
+}
+
+cfd::IterationReport ResolvedFlow::iterate_steady(const fluid::BodyMotion& motion, int iterations) {
+  if (!options_.steady) throw std::logic_error("ResolvedFlow::iterate_steady needs ResolvedOptions::steady");
+  solver_on_one_rank();  // refuses ranks
+  cfd::Solver& solver = parts_->solver;
+  const std::vector<double> stopped(parts_->sliding.rotating_zones().size(), 0.0);
+  solver.set_zone_angular_speeds(stopped);
+  const double t = scales_.time_s();
+  solver.set_rigid_motion(motion.orientation.conjugate() * motion.velocity_world / scales_.sound_speed_m_s,
+                          motion.angular_velocity_body * t);
+  return solver.iterate_steady(iterations, 0.0);  // a drop of 0 is never reached: exactly `iterations`
+}
+
+void ResolvedFlow::rescale_speed(double ratio) {
+  if (!(ratio > 0.0)) throw std::invalid_argument("ResolvedFlow::rescale_speed: expected a ratio > 0");
+  solver_on_one_rank();  // refuses ranks
+  cfd::Solver& solver = parts_->solver;
+  const double p_rest = 1.0 / cfd::heat_capacity_ratio, rho_rest = 1.0;  // the paper's fluid at rest
+  std::vector<cfd::Conserved> q(solver.conserved().size());
+  for (std::size_t c = 0; c < q.size(); ++c) {
+    cfd::Primitive w = solver.primitive(static_cast<cfd::Index>(c));
+    w[0] = rho_rest + (w[0] - rho_rest) * ratio * ratio;
+    for (int k = 1; k <= 3; ++k) w[k] *= ratio;
+    w[4] = p_rest + (w[4] - p_rest) * ratio * ratio;
+    q[c] = cfd::to_conserved(w);
+  }
+  solver.set_conserved(q);
+}
+
+std::vector<WallFaceForce> ResolvedFlow::airframe_face_forces() const {
+  const cfd::Solver& solver = solver_on_one_rank();
+  const cfd::Mesh& mesh = parts_->sliding.mesh();
+  const double p_inf = solver.free_stream()[4];
+  std::vector<WallFaceForce> faces;
+  for (const WallPatch& wall : parts_->walls) {
+    if (wall.component >= 0) continue;  // a rotor's (blades, hub)
+    const cfd::Patch& patch = mesh.patches[wall.patch];
+    for (cfd::Index f = patch.first_face; f < patch.first_face + patch.face_count; ++f)
+      faces.push_back({mesh.face_centroid[f] * scales_.length_m,
+                       solver.face_loads(f, cfd::Vec3::Zero(), p_inf).force * scales_.force_N()});
+  }
+  return faces;
+}
+
 void ResolvedFlow::save(const std::string& path) const {
-  const cfd::Solver::FlowState state = parts_->flow_state();  // gathered to rank 0
+  cfd::Solver::FlowState state = parts_->flow_state();  // gathered to rank 0
+  // A steady solver keeps no previous time level: the saved flow is its own (a flow at rest in
+  // time), so that the file is whole and a dual-time run may start from it.
+  if (options_.steady && state.q_n.empty()) state.q_n = state.q;
   if (parts_->root) save_flow_checkpoint(path, {state, static_cast<std::int64_t>(steps_)});
 }
 

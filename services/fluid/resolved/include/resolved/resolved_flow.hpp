@@ -41,6 +41,7 @@
 #include "resolved/convergence.hpp"
 #include "flight/scenario.hpp"
 #include "flight/vehicle.hpp"
+#include "resolved/airframe_components.hpp"
 #include "resolved/load_split.hpp"
 #include "resolved/reference_scales.hpp"
 
@@ -76,6 +77,10 @@ struct ResolvedOptions {
   double venkatakrishnan_k = cfd::SolverConfig{}.venkatakrishnan_k;
   bool low_mach_fix = cfd::SolverConfig{}.low_mach_fix;
   bool extrapolate_initial_guess = cfd::SolverConfig{}.extrapolate_initial_guess;
+  // Steady problems (study tools, one rank): the solver without the physical time term, driven
+  // by iterate_steady instead of step (cfd::TimeMode::steady, local pseudo-time steps).
+  bool steady = false;
+  bool first_order = false;          // studies: no reconstruction (cfd::SolverConfig::second_order off)
   bool log_steps = false;            // a line per bus step on stderr (sub-steps, iterations, drop, loads)
   std::string snapshot_dir;          // "" = no field snapshots
   int snapshot_every = 0;            // [steps] 0 = none
@@ -137,6 +142,24 @@ class ResolvedFlow {
   double last_interface_update_s() const { return last_.interface_update_s; }  // [s] wall
   std::size_t cell_count() const;
   double time_s() const;
+
+  // Study tools, one rank only (std::logic_error on more): every face of the walls that the
+  // loads give to the fuselage (the airframe: resolved/load_split.hpp), its centroid [m] and the
+  // force of its gauge pressure (p - p_inf) [N], body frame, in the walls' face order; their sum
+  // is the fuselage force of loads(). The solver and its mesh (in L, body axes), for a study's
+  // own look at the field.
+  std::vector<WallFaceForce> airframe_face_forces() const;
+  // With ResolvedOptions::steady, one rank: `iterations` pseudo-time iterations of the steady
+  // flow about the vehicle moving with `motion` (body frame at rest, rotors stopped), exactly
+  // that many (no early stop); the report's residuals are the density residual's RMS.
+  cfd::IterationReport iterate_steady(const fluid::BodyMotion& motion, int iterations);
+  // One rank: the flow's perturbation from the fluid at rest rescaled to a free stream `ratio`
+  // times as fast (velocity by ratio, pressure and density perturbations by ratio^2: the
+  // low-Mach scaling), e.g. a converged flow at one speed as the initial guess at another.
+  void rescale_speed(double ratio);
+  const cfd::Solver& solver_on_one_rank() const;
+  const cfd::Mesh& mesh_on_one_rank() const;
+  const ReferenceScales& scales() const { return scales_; }
 
  private:
   struct Parts;  // the manifest, the sliding mesh, the solver, the walls (resolved_flow.cpp)
