@@ -22,6 +22,7 @@
 #include "cfd/physics.hpp"
 #include "cfd/scheme_options.hpp"
 #include "cfd/solver.hpp"
+#include "flight/file_sync.hpp"
 #include "flight/json_config.hpp"
 #include "flight/scenario.hpp"
 #include "flight/vehicle.hpp"
@@ -40,7 +41,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <numbers>
 
@@ -67,16 +67,6 @@ struct Options {
   std::string save_flow_path;
   double max_face_distance_m = 0.1;                 // [m] a face farther from every solid: refused (half the coarse airframe size)
 };
-
-void write_text_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-  }
-  std::filesystem::rename(tmp, path);
-}
 
 // The entropy's total-pressure loss and the wake planes (the header comment).
 nlohmann::json loss_field(const resolved::ResolvedFlow& flow, const Eigen::Vector3d& air_nd, double q_nd,
@@ -254,9 +244,8 @@ int run(const Options& o) {
       ++averaged;
     }
     if (!turning && !o.checkpoint_path.empty() && step % o.checkpoint_every == 0) {
-      flow.save(o.checkpoint_path + ".flow.tmp");
-      std::filesystem::rename(o.checkpoint_path + ".flow.tmp", o.checkpoint_path + ".flow");
-      write_text_atomically(o.checkpoint_path,
+      flow.save(o.checkpoint_path + ".flow");  // written whole or not at all (write_file_atomically)
+      write_file_atomically(o.checkpoint_path,
                             nlohmann::json{{"chunk", o.chunk}, {"free_stream_m_s", o.free_stream}, {"chunks", step},
                                            {"iterations", iterations}, {"first_residual", first_residual},
                                            {"last_residual", last_residual}, {"drag_N", drag_history}}
@@ -365,7 +354,7 @@ int run(const Options& o) {
                 p["downstream_of_tail_m"].get<double>(), p["loss_area_m2"].get<double>());
 
   if (!o.out_path.empty())
-    write_text_atomically(
+    write_file_atomically(
         o.out_path,
         nlohmann::json{{"vehicle", o.vehicle_path}, {"mesh_dir", o.resolved.mesh_dir},
                        {"free_stream_m_s", o.free_stream}, {"dynamic_pressure_Pa", q_pa},
