@@ -237,7 +237,8 @@ for flag in step_timeout match_timeout; do
 done
 [[ "$checkpoint_every" =~ ^[0-9]+$ ]] || { echo "flight.sh: --checkpoint-every must be a number of steps, got '$checkpoint_every'" >&2; exit 2; }
 [[ "$extra_observers" =~ ^[0-9]+$ ]] || { echo "flight.sh: --extra-observers must be a number of subscribers, got '$extra_observers'" >&2; exit 2; }
-observers=$((2 + extra_observers))  # the monitor, the recorder and the user's own
+flight_observers=2  # the monitor and the recorder, which read every topic
+observers=$((flight_observers + extra_observers))  # of the step topics: theirs and the user's own
 [[ "$max_restarts" =~ ^[0-9]+$ ]] || { echo "flight.sh: --max-restarts must be a number, got '$max_restarts'" >&2; exit 2; }
 [[ -n "$supervise" ]] || { [[ "$fidelity" == resolved ]] && supervise=1 || supervise=0; }
 if [[ $external == 1 && ( $resume == 1 || $supervise == 1 ) ]]; then
@@ -445,15 +446,15 @@ start_external_autopilot() {
 fly_once() {
   pid=()
   done_role=()
-  start dynamics services/dynamics/service/dynamics --observers "$observers" --status-observers 2 --stats "$out/dynamics_stats.json"
+  start dynamics services/dynamics/service/dynamics --observers "$observers" --status-observers "$flight_observers" --stats "$out/dynamics_stats.json"
   if [[ $external == 0 ]]; then
-    start autopilot services/autopilot/service/autopilot --observers "$observers" --status-observers 2 --stats "$out/autopilot_stats.json"
+    start autopilot services/autopilot/service/autopilot --observers "$observers" --status-observers "$flight_observers" --stats "$out/autopilot_stats.json"
     monitor_flags=()
   else
     start_external_autopilot
     monitor_flags=(--no-autopilot-status)
   fi
-  start fluid services/fluid/service/fluid --observers "$observers" --status-observers 2 --stats "$out/fluid_stats.json" "${fluid_flags[@]}"
+  start fluid services/fluid/service/fluid --observers "$observers" --status-observers "$flight_observers" --stats "$out/fluid_stats.json" "${fluid_flags[@]}"
   # The monitor's progress line goes to the terminal (stderr); its summary to stdout.
   run_as monitor "$build/services/recorder/flight_monitor" --dds "${vendor[monitor]:-$vendor_all}" "${common[@]}" \
       "${checkpoint_flags[@]}" "${attempt_flags[@]}" --out "$out" "${progress[@]}" "${monitor_flags[@]}" \
